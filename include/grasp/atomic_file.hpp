@@ -1,0 +1,15 @@
+#pragma once
+/// @file
+/// Whole-file writes that never leave a torn file behind.
+
+#include <string>
+
+namespace grasp {
+
+/// Writes `contents` to `path` atomically: a temporary file in the same folder,
+/// flushed to disk, then renamed over `path`. On failure the temporary is removed
+/// and `path` is untouched.
+/// @throws std::runtime_error "path: cannot write: <reason>".
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+}  // namespace grasp

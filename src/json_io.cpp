@@ -1,0 +1,240 @@
+#include "grasp/json_io.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace grasp {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& source, const std::string& field,
+                       const std::string& what) {
+  throw std::invalid_argument(source + ": " + field + ": " + what);
+}
+
+std::string type_of(const json& j) {
+  if (j.is_null()) return "null";
+  return j.type_name();
+}
+
+double read_number(const json& j, const std::string& source, const std::string& field) {
+  if (!j.is_number())
+    fail(source, field, "must be a number, got " + type_of(j) + " " + j.dump());
+  const double x = j.get<double>();
+  if (!std::isfinite(x)) fail(source, field, "must be finite, got " + j.dump());
+  return x;
+}
+
+Eigen::Vector3d read_vec3(const json& j, const std::string& source, const std::string& field) {
+  if (!j.is_array() || j.size() != 3)
+    fail(source, field, "must be an array of 3 numbers [x, y, z], got " + j.dump());
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k)
+    v(k) = read_number(j[k], source, field + "[" + std::to_string(k) + "]");
+  return v;
+}
+
+const json* find(const json& obj, const char* key) {
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
+json vec_json(const Eigen::Vector3d& v) {
+  return json::array({num_json(v.x()), num_json(v.y()), num_json(v.z())});
+}
+
+json num_json(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+std::string read_text_file(const std::string& path) {
+  if (path == "-") {
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    if (std::cin.bad()) throw std::invalid_argument("-: cannot read standard input");
+    return ss.str();
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open: " + std::strerror(errno));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::invalid_argument(path + ": cannot read: " + std::strerror(errno));
+  return text;
+}
+
+json parse_json_text(const std::string& text, const std::string& source) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(source + ": not valid JSON: " + e.what());
+  }
+}
+
+SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
+  if (!doc.is_object())
+    fail(source, "(top level)", "must be a JSON object with \"contacts\" and \"load\", got " +
+                                    type_of(doc));
+  SolveProblem p;
+  double mu_default = kNaN;
+  if (const json* mu = find(doc, "mu")) {
+    mu_default = read_number(*mu, source, "mu");
+    if (!(mu_default > 0.0)) fail(source, "mu", "must be > 0, got " + mu->dump());
+  }
+
+  const json* contacts = find(doc, "contacts");
+  if (!contacts) fail(source, "contacts", "missing; give an array of {\"position\": [x,y,z]}");
+  if (!contacts->is_array())
+    fail(source, "contacts", "must be an array, got " + type_of(*contacts));
+  if (contacts->size() < 2)
+    fail(source, "contacts",
+         "need at least 2 contacts, got " + std::to_string(contacts->size()));
+  if (contacts->size() > static_cast<size_t>(kMaxContacts))
+    fail(source, "contacts",
+         "at most " + std::to_string(kMaxContacts) + " contacts are supported, got " +
+             std::to_string(contacts->size()));
+  for (size_t i = 0; i < contacts->size(); ++i) {
+    const json& cj = (*contacts)[i];
+    const std::string name = "contacts[" + std::to_string(i) + "]";
+    if (!cj.is_object()) fail(source, name, "must be an object, got " + type_of(cj));
+    Contact c;
+    const json* pos = find(cj, "position");
+    if (!pos) fail(source, name + ".position", "missing; give [x, y, z] in metres");
+    c.p_OC = read_vec3(*pos, source, name + ".position");
+    if (const json* nrm = find(cj, "normal"); nrm && !nrm->is_null()) {
+      c.normal_O = read_vec3(*nrm, source, name + ".normal");
+      if (c.normal_O.norm() < 1e-9)
+        fail(source, name + ".normal",
+             "has zero length; give the outward unit surface normal or omit it");
+    }
+    c.mu = mu_default;
+    if (const json* mu = find(cj, "mu")) {
+      c.mu = read_number(*mu, source, name + ".mu");
+      if (!(c.mu > 0.0)) fail(source, name + ".mu", "must be > 0, got " + mu->dump());
+    }
+    if (!std::isfinite(c.mu))
+      fail(source, name + ".mu", "missing; give a per-contact \"mu\" or a top-level \"mu\"");
+    p.contacts.push_back(c);
+  }
+
+  const json* load = find(doc, "load");
+  if (!load)
+    fail(source, "load", "missing; give {\"force\": [fx,fy,fz], \"point\": [..], \"couple\": [..]}");
+  if (!load->is_object()) fail(source, "load", "must be an object, got " + type_of(*load));
+  const json* force = find(*load, "force");
+  if (!force) fail(source, "load.force", "missing; give [fx, fy, fz] in newtons");
+  p.load.force_O = read_vec3(*force, source, "load.force");
+  if (const json* pt = find(*load, "point")) p.load.p_OP = read_vec3(*pt, source, "load.point");
+  if (const json* cp = find(*load, "couple"))
+    p.load.couple_O = read_vec3(*cp, source, "load.couple");
+
+  try {
+    validate_problem(p.contacts.data(), static_cast<int>(p.contacts.size()), p.load);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+  return p;
+}
+
+json to_json(const ForceDistribution& d, const SolveOptions& options) {
+  json out;
+  out["solver"] = "kw";
+  out["method"] = to_string(options.method);
+  out["interaction"] = to_string(d.interaction_used);
+  out["feasible"] = d.feasible;
+  if (!d.feasible) out["reason"] = describe(d.reason);
+  out["centroid"] = vec_json(d.centroid_O);
+  json axis;
+  switch (d.axis.kind) {
+    case WrenchKind::kScrew:
+      axis["kind"] = "screw";
+      break;
+    case WrenchKind::kPureCouple:
+      axis["kind"] = "pure_couple";
+      break;
+    case WrenchKind::kZero:
+      axis["kind"] = "zero";
+      break;
+  }
+  axis["direction"] = vec_json(d.axis.direction_O);
+  axis["point"] = vec_json(d.axis.p_OA);
+  axis["pitch"] = num_json(d.axis.pitch);
+  out["wrench_axis"] = axis;
+  out["body_frame"] = {{"x_axis", vec_json(d.R_OB.col(0))},
+                       {"y_axis", vec_json(d.R_OB.col(1))},
+                       {"z_axis", vec_json(d.R_OB.col(2))},
+                       {"f", num_json(d.f)},
+                       {"c", num_json(d.c)},
+                       {"axis_crossing", {num_json(d.p_BA_xy.x()), num_json(d.p_BA_xy.y())}}};
+  out["scale"] = num_json(d.scale);
+  out["residual"] = {{"force", num_json(d.residual_force)},
+                     {"moment", num_json(d.residual_moment)},
+                     {"relative", num_json(d.residual_relative)}};
+  out["max_normal_force"] = {{"predicted", num_json(d.max_normal_force_predicted())},
+                             {"actual", num_json(d.max_normal_force_actual())}};
+  json contacts = json::array();
+  for (int i = 0; i < d.n; ++i) {
+    const ContactForces& c = d.contacts[i];
+    json cj;
+    cj["equilibrating_force"] = vec_json(c.equilibrating_force_O);
+    cj["interaction_force"] = vec_json(c.interaction_force_O);
+    cj["interaction_magnitude"] = num_json(c.interaction_magnitude);
+    cj["force"] = vec_json(c.force_O);
+    cj["normal_force_predicted"] = num_json(c.normal_force_predicted);
+    cj["normal_force_actual"] = num_json(c.normal_force_actual);
+    cj["tan_phi_predicted"] = num_json(c.tan_phi_predicted);
+    cj["tan_phi_actual"] = num_json(c.tan_phi_actual);
+    cj["mu"] = c.mu;
+    cj["slips"] = c.has_normal ? json(c.slips) : json(nullptr);
+    contacts.push_back(cj);
+  }
+  out["contacts"] = contacts;
+  return out;
+}
+
+namespace {
+json solution_json(const OptimalSolution& s, const std::vector<Contact>& contacts) {
+  json out;
+  out["feasible"] = s.feasible;
+  out["max_normal_force"] = num_json(s.max_normal_force);
+  json cs = json::array();
+  if (s.feasible) {
+    for (size_t i = 0; i < s.force_O.size(); ++i) {
+      const bool slips = !(s.tan_phi[i] <= contacts[i].mu * (1.0 + 1e-9));
+      cs.push_back({{"force", vec_json(s.force_O[i])},
+                    {"normal_force", num_json(s.normal_force[i])},
+                    {"tan_phi_actual", num_json(s.tan_phi[i])},
+                    {"mu", contacts[i].mu},
+                    {"slips", slips}});
+    }
+  }
+  out["contacts"] = cs;
+  return out;
+}
+}  // namespace
+
+json to_json(const OptimalResult& r, const std::vector<Contact>& contacts) {
+  json out;
+  out["solver"] = "lp";
+  out["pyramid_sides"] = r.pyramid_sides;
+  out["feasible"] = r.inscribed.feasible;
+  if (!r.inscribed.feasible)
+    out["reason"] = r.circumscribed.feasible
+                        ? "no force distribution fits the inscribed friction pyramids"
+                        : "no force distribution balances the load within the friction cones";
+  // The inscribed pyramid's forces meet the true cones: they are the answer; the
+  // circumscribed optimum is a lower bound on the true-cone optimum.
+  out["max_normal_force"] = num_json(r.inscribed.max_normal_force);
+  out["max_normal_force_lower_bound"] = num_json(r.circumscribed.max_normal_force);
+  out["contacts"] = solution_json(r.inscribed, contacts)["contacts"];
+  return out;
+}
+
+}  // namespace grasp
