@@ -63,6 +63,6 @@ endif()
 
 if(GRASP_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(grasp_bench bench/solve_bench.cpp)
+  add_executable(grasp_bench bench/solve_bench.cpp bench/batch_bench.cpp)
   target_link_libraries(grasp_bench PRIVATE grasp_core benchmark::benchmark)
 endif()

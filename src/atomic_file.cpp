@@ -15,7 +15,7 @@ namespace grasp {
 
 void write_file_atomically(const std::string& path, const std::string& contents) {
   auto fail = [&](const std::string& what, int err) {
-    throw std::runtime_error(path + ": cannot write: " + what + ": " + std::strerror(err));
+    throw OutputError(path + ": cannot write: " + what + ": " + std::strerror(err));
   };
   std::string tmpl = path + ".tmp.XXXXXX";
   std::vector<char> name(tmpl.begin(), tmpl.end());

@@ -82,7 +82,10 @@ bool combinatorial_interaction(const Vector3d* e, const double* req, int n, doub
   const int free_count = k;            // solved by elimination
   const int fixed_count = n - k;       // set to their minimum
   if (fixed_count < 1) return false;
+  // The min-max is often attained by several vertices; break ties by the smaller
+  // total squeeze so the answer does not depend on the order of the contacts.
   double best = std::numeric_limits<double>::infinity();
+  double best_total = std::numeric_limits<double>::infinity();
   std::array<double, kMaxContacts> trial{};
   // Enumerate subsets of size fixed_count with a bit mask (n <= kMaxContacts = 16).
   for (unsigned mask = 0; mask < (1u << n); ++mask) {
@@ -111,9 +114,15 @@ bool combinatorial_interaction(const Vector3d* e, const double* req, int n, doub
       if (x(j) < req[i] - 1e-12 * (1.0 + std::abs(req[i]))) valid = false;
     }
     if (!valid) continue;
-    for (int i = 0; i < n; ++i) largest = std::max(largest, trial[i]);
-    if (largest < best) {
-      best = largest;
+    double total = 0.0;
+    for (int i = 0; i < n; ++i) {
+      largest = std::max(largest, trial[i]);
+      total += trial[i];
+    }
+    const double tie = 1e-12 * largest;
+    if (largest < best - tie || (largest <= best + tie && total < best_total - tie)) {
+      best = std::min(best, largest);
+      best_total = total;
       std::copy(trial.begin(), trial.begin() + n, F_I);
     }
   }
@@ -444,8 +453,12 @@ void solve_force_distribution(const Contact* contacts, int n, const Wrench& load
   // Equilibrium check: never hand back a silent least-squares answer.
   d.residual_force = (sumF - F).norm();
   d.residual_moment = (sumM - M_C).norm();
+  // Backward error: against the load and the forces themselves, so that a large
+  // squeeze on a near-degenerate grip is judged by its own rounding, not the load's.
   const double Lsafe = std::max(L, 1e-300);
-  const double scale = fnorm + mnorm / Lsafe;
+  double force_sum = 0.0;
+  for (int i = 0; i < n; ++i) force_sum += d.contacts[i].force_O.norm();
+  const double scale = fnorm + mnorm / Lsafe + force_sum;
   d.residual_relative =
       scale > 0.0 ? (d.residual_force + d.residual_moment / Lsafe) / scale : 0.0;
   if (at_centroid) {

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -15,6 +16,7 @@ namespace grasp {
 namespace {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 [[noreturn]] void fail(const std::string& source, const std::string& field,
                        const std::string& what) {
@@ -50,30 +52,40 @@ const json* find(const json& obj, const char* key) {
 
 }  // namespace
 
-json vec_json(const Eigen::Vector3d& v) {
-  return json::array({num_json(v.x()), num_json(v.y()), num_json(v.z())});
+ordered_json vec_json(const Eigen::Vector3d& v) {
+  return ordered_json::array({num_json(v.x()), num_json(v.y()), num_json(v.z())});
 }
 
-json num_json(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+ordered_json num_json(double x) {
+  if (!std::isfinite(x)) return ordered_json(nullptr);
+  return ordered_json(x == 0.0 ? 0.0 : x);
+}
 
 std::string read_text_file(const std::string& path) {
   if (path == "-") {
     std::ostringstream ss;
     ss << std::cin.rdbuf();
-    if (std::cin.bad()) throw std::invalid_argument("-: cannot read standard input");
+    if (std::cin.bad()) throw std::invalid_argument("<stdin>: cannot read standard input");
     return ss.str();
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::invalid_argument(path + ": cannot read: it is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path + ": cannot open: " + std::strerror(errno));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw std::invalid_argument(path + ": cannot read: " + std::strerror(errno));
-  return text;
+  try {
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw std::invalid_argument(path + ": cannot read: " + std::strerror(errno));
+    return text;
+  } catch (const std::ios_base::failure& e) {
+    throw std::invalid_argument(path + ": cannot read: " + e.what());
+  }
 }
 
 json parse_json_text(const std::string& text, const std::string& source) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw std::invalid_argument(source + ": not valid JSON: " + e.what());
   }
 }
@@ -143,15 +155,15 @@ SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
   return p;
 }
 
-json to_json(const ForceDistribution& d, const SolveOptions& options) {
-  json out;
+ordered_json to_json(const ForceDistribution& d, const SolveOptions& options) {
+  ordered_json out;
   out["solver"] = "kw";
   out["method"] = to_string(options.method);
   out["interaction"] = to_string(d.interaction_used);
   out["feasible"] = d.feasible;
   if (!d.feasible) out["reason"] = describe(d.reason);
   out["centroid"] = vec_json(d.centroid_O);
-  json axis;
+  ordered_json axis;
   switch (d.axis.kind) {
     case WrenchKind::kScrew:
       axis["kind"] = "screw";
@@ -179,10 +191,10 @@ json to_json(const ForceDistribution& d, const SolveOptions& options) {
                      {"relative", num_json(d.residual_relative)}};
   out["max_normal_force"] = {{"predicted", num_json(d.max_normal_force_predicted())},
                              {"actual", num_json(d.max_normal_force_actual())}};
-  json contacts = json::array();
+  ordered_json contacts = ordered_json::array();
   for (int i = 0; i < d.n; ++i) {
     const ContactForces& c = d.contacts[i];
-    json cj;
+    ordered_json cj;
     cj["equilibrating_force"] = vec_json(c.equilibrating_force_O);
     cj["interaction_force"] = vec_json(c.interaction_force_O);
     cj["interaction_magnitude"] = num_json(c.interaction_magnitude);
@@ -192,7 +204,7 @@ json to_json(const ForceDistribution& d, const SolveOptions& options) {
     cj["tan_phi_predicted"] = num_json(c.tan_phi_predicted);
     cj["tan_phi_actual"] = num_json(c.tan_phi_actual);
     cj["mu"] = c.mu;
-    cj["slips"] = c.has_normal ? json(c.slips) : json(nullptr);
+    cj["slips"] = c.has_normal ? ordered_json(c.slips) : ordered_json(nullptr);
     contacts.push_back(cj);
   }
   out["contacts"] = contacts;
@@ -200,17 +212,20 @@ json to_json(const ForceDistribution& d, const SolveOptions& options) {
 }
 
 namespace {
-json solution_json(const OptimalSolution& s, const std::vector<Contact>& contacts) {
-  json out;
+ordered_json solution_json(const OptimalSolution& s, const std::vector<Contact>& contacts) {
+  ordered_json out;
   out["feasible"] = s.feasible;
   out["max_normal_force"] = num_json(s.max_normal_force);
-  json cs = json::array();
+  ordered_json cs = ordered_json::array();
   if (s.feasible) {
     for (size_t i = 0; i < s.force_O.size(); ++i) {
-      const bool slips = !(s.tan_phi[i] <= contacts[i].mu * (1.0 + 1e-9));
+      // A finger the optimum leaves idle (zero force) neither slips nor pulls.
+      const bool idle = s.force_O[i].squaredNorm() == 0.0;
+      const double tan_phi = idle ? 0.0 : s.tan_phi[i];
+      const bool slips = !(tan_phi <= contacts[i].mu * (1.0 + 1e-9));
       cs.push_back({{"force", vec_json(s.force_O[i])},
                     {"normal_force", num_json(s.normal_force[i])},
-                    {"tan_phi_actual", num_json(s.tan_phi[i])},
+                    {"tan_phi_actual", num_json(tan_phi)},
                     {"mu", contacts[i].mu},
                     {"slips", slips}});
     }
@@ -220,8 +235,8 @@ json solution_json(const OptimalSolution& s, const std::vector<Contact>& contact
 }
 }  // namespace
 
-json to_json(const OptimalResult& r, const std::vector<Contact>& contacts) {
-  json out;
+ordered_json to_json(const OptimalResult& r, const std::vector<Contact>& contacts) {
+  ordered_json out;
   out["solver"] = "lp";
   out["pyramid_sides"] = r.pyramid_sides;
   out["feasible"] = r.inscribed.feasible;

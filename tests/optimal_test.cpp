@@ -307,7 +307,8 @@ TEST(OptimalLp, TwoContactsCarryLoadThroughTheirSkewLine) {
   Wrench load;
   load.force_O = Eigen::Vector3d(0.3, -0.2, 4.0);
   load.p_OP = contacts[0].p_OC + 0.3 * (contacts[1].p_OC - contacts[0].p_OC);
-  load.couple_O = 0.05 * u;  // a twist about the line is resisted by friction
+  // A couple perpendicular to the line is resisted by opposite shear forces.
+  load.couple_O = 0.05 * u.cross(Eigen::Vector3d::UnitZ()).normalized();
   for (int m : {8, 64}) {
     SCOPED_TRACE("pyramid_sides = " + std::to_string(m));
     OptimalOptions options;
@@ -317,6 +318,11 @@ TEST(OptimalLp, TwoContactsCarryLoadThroughTheirSkewLine) {
     expect_valid(contacts, load, r.circumscribed, false);
     EXPECT_GE(r.inscribed.max_normal_force, r.circumscribed.max_normal_force);
   }
+  // A twist about the line itself cannot be resisted by two point contacts.
+  load.couple_O = 0.05 * u;
+  const OptimalResult twist = solve_optimal_lp(contacts, load);
+  EXPECT_FALSE(twist.inscribed.feasible);
+  EXPECT_FALSE(twist.circumscribed.feasible);
 }
 
 TEST(OptimalLp, MissingNormalThrows) {

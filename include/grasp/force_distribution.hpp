@@ -102,7 +102,7 @@ struct ForceDistribution {
   Interaction interaction_used{Interaction::kPaper};
   double residual_force{kNaN};     ///< |sum F_i - force| [N]
   double residual_moment{kNaN};    ///< |sum (p_i - O) x F_i - M_O| [N m]
-  double residual_relative{kNaN};  ///< (residual_force + residual_moment/L) / (|f| + |M_O|/L)
+  double residual_relative{kNaN};  ///< (res_force + res_moment/L) / (|f| + |M_O|/L + sum |F_i|)
   std::array<ContactForces, kMaxContacts> contacts{};
 
   double max_normal_force_predicted() const;

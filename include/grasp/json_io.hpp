@@ -35,14 +35,14 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 std::string read_text_file(const std::string& path);
 
 /// A 3-vector as a JSON array; NaN and infinities become null.
-nlohmann::json vec_json(const Eigen::Vector3d& v);
-/// A number, or null when it is not finite.
-nlohmann::json num_json(double x);
+nlohmann::ordered_json vec_json(const Eigen::Vector3d& v);
+/// A number, or null when it is not finite (-0 is written as 0).
+nlohmann::ordered_json num_json(double x);
 
 /// The fast solver's answer in the documented `grasp solve` output shape.
-nlohmann::json to_json(const ForceDistribution& d, const SolveOptions& options);
+nlohmann::ordered_json to_json(const ForceDistribution& d, const SolveOptions& options);
 
 /// The LP baseline's answer; `contacts` supplies the mu of each finger.
-nlohmann::json to_json(const OptimalResult& r, const std::vector<Contact>& contacts);
+nlohmann::ordered_json to_json(const OptimalResult& r, const std::vector<Contact>& contacts);
 
 }  // namespace grasp

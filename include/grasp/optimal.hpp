@@ -15,7 +15,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>  // cross(), used by Wrench::moment_about
 
 #include "grasp/force_distribution.hpp"
 #include "grasp/wrench.hpp"

@@ -26,19 +26,19 @@ constexpr int kExitInternal = 4;
 struct SolveArgs {
   std::string input;
   std::string output;
-  grasp::Method method{grasp::Method::kI};
-  grasp::Interaction interaction{grasp::Interaction::kPaper};
+  std::string method{"I"};
+  std::string interaction{"paper"};
   std::string solver{"kw"};
   bool compare{false};
   int pyramid_sides{8};
 };
 
 // Writes the document to the file (atomically) or to stdout.
-void emit(const nlohmann::json& doc, const std::string& output) {
+void emit(const nlohmann::ordered_json& doc, const std::string& output) {
   const std::string text = doc.dump(2) + "\n";
   if (output.empty() || output == "-") {
     std::cout << text << std::flush;
-    if (!std::cout) throw std::runtime_error("standard output: write failed");
+    if (!std::cout) throw grasp::OutputError("standard output: write failed");
   } else {
     grasp::write_file_atomically(output, text);
   }
@@ -53,22 +53,32 @@ int run_solve(const SolveArgs& args) {
 
   grasp::OptimalOptions lp_options;
   lp_options.pyramid_sides = args.pyramid_sides;
+  auto solve_lp = [&] {
+    try {
+      return grasp::solve_optimal_lp(contacts.data(), n, problem.load, lp_options);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(source + ": " + e.what());
+    }
+  };
   if (args.solver == "lp") {
-    const grasp::OptimalResult lp =
-        grasp::solve_optimal_lp(contacts.data(), n, problem.load, lp_options);
+    const grasp::OptimalResult lp = solve_lp();
     emit(grasp::to_json(lp, contacts), args.output);
     return lp.inscribed.feasible ? kExitOk : kExitNoAnswer;
   }
 
+  static const std::map<std::string, grasp::Interaction> kInteractions{
+      {"paper", grasp::Interaction::kPaper},
+      {"combinatorial", grasp::Interaction::kCombinatorial},
+      {"lp", grasp::Interaction::kLp},
+      {"centroid", grasp::Interaction::kCentroid}};
   grasp::SolveOptions options;
-  options.method = args.method;
-  options.interaction = args.interaction;
+  options.method = args.method == "II" ? grasp::Method::kII : grasp::Method::kI;
+  options.interaction = kInteractions.at(args.interaction);
   grasp::ForceDistribution d;
   grasp::solve_force_distribution(contacts.data(), n, problem.load, options, &d);
-  nlohmann::json out = grasp::to_json(d, options);
+  nlohmann::ordered_json out = grasp::to_json(d, options);
   if (args.compare) {
-    const grasp::OptimalResult lp =
-        grasp::solve_optimal_lp(contacts.data(), n, problem.load, lp_options);
+    const grasp::OptimalResult lp = solve_lp();
     out["optimal"] = grasp::to_json(lp, contacts);
     const double kw = d.feasible ? d.max_normal_force_actual() : grasp::kNaN;
     const double best = lp.inscribed.max_normal_force;
@@ -99,19 +109,13 @@ int main(int argc, char** argv) {
       ->required();
   solve->add_option("-o,--output", solve_args.output,
                     "Write the JSON here (atomically) instead of standard output");
-  const std::map<std::string, grasp::Method> methods{{"I", grasp::Method::kI},
-                                                     {"II", grasp::Method::kII}};
   solve->add_option("--method", solve_args.method, "Equilibrating forces: I (eq. 2-8) or II (eq. 9-12)")
-      ->transform(CLI::CheckedTransformer(methods))
+      ->check(CLI::IsMember({"I", "II"}))
       ->default_str("I");
-  const std::map<std::string, grasp::Interaction> interactions{
-      {"paper", grasp::Interaction::kPaper},
-      {"combinatorial", grasp::Interaction::kCombinatorial},
-      {"lp", grasp::Interaction::kLp},
-      {"centroid", grasp::Interaction::kCentroid}};
   solve->add_option("--interaction", solve_args.interaction,
-                    "Interaction forces for n > 4: paper, combinatorial, lp or centroid")
-      ->transform(CLI::CheckedTransformer(interactions))
+                    "Interaction forces for n > 4 (and coplanar n = 4): paper, combinatorial, lp "
+                    "or centroid")
+      ->check(CLI::IsMember({"paper", "combinatorial", "lp", "centroid"}))
       ->default_str("paper");
   solve->add_option("--solver", solve_args.solver,
                     "kw: the fast sub-optimal method; lp: the optimal LP baseline (needs normals)")
@@ -142,7 +146,7 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "grasp: error: " << e.what() << "\n";
     return kExitInvalid;
-  } catch (const std::runtime_error& e) {
+  } catch (const grasp::OutputError& e) {
     std::cerr << "grasp: error: " << e.what() << "\n";
     return kExitOutput;
   } catch (const std::exception& e) {
