@@ -1,2 +1,51 @@
+// Speed of the one-grasp solver and of the GLPK optimal baseline.
+//   build/grasp_bench --benchmark_filter='BM_KumarWaldron/|BM_OptimalLP'
 #include <benchmark/benchmark.h>
+
+#include "bench_util.hpp"
+#include "grasp/force_distribution.hpp"
+#include "grasp/optimal.hpp"
+
+namespace grasp::bench {
+namespace {
+
+constexpr int kPool = 1024;
+
+void run_kw(benchmark::State& state, Method method) {
+  const int n = static_cast<int>(state.range(0));
+  const std::vector<Problem> pool = random_problems(n, kPool);
+  SolveOptions options;
+  options.method = method;
+  ForceDistribution d;
+  size_t i = 0;
+  for (auto _ : state) {
+    const Problem& p = pool[i++ & (kPool - 1)];
+    solve_force_distribution(p.contacts.data(), n, p.load, options, &d);
+    benchmark::DoNotOptimize(d.contacts[0].force_O);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_KumarWaldron(benchmark::State& state) { run_kw(state, Method::kI); }
+BENCHMARK(BM_KumarWaldron)->DenseRange(2, 8);
+
+void BM_KumarWaldronMethodII(benchmark::State& state) { run_kw(state, Method::kII); }
+BENCHMARK(BM_KumarWaldronMethodII)->DenseRange(3, 4);
+
+void BM_OptimalLP(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::vector<Problem> pool = random_problems(n, 64);
+  size_t i = 0;
+  for (auto _ : state) {
+    const Problem& p = pool[i++ & 63];
+    benchmark::DoNotOptimize(solve_optimal_lp(p.contacts.data(), n, p.load));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_OptimalLP)->DenseRange(2, 8)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace grasp::bench
+
 BENCHMARK_MAIN();

@@ -1,0 +1,351 @@
+#include "grasp/force_distribution_batch.hpp"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace grasp {
+
+void GraspBatch::resize(int n_contacts, std::size_t grasp_count) {
+  if (n_contacts < kBatchMinContacts || n_contacts > kBatchMaxContacts)
+    throw std::invalid_argument("GraspBatch: n must be in 2..8, got " +
+                                std::to_string(n_contacts));
+  n = n_contacts;
+  count = grasp_count;
+  const std::size_t nc = static_cast<std::size_t>(n) * count;
+  for (std::vector<double>* v : {&px, &py, &pz, &mu}) v->resize(nc);
+  for (std::vector<double>* v : {&fx, &fy, &fz, &mx, &my, &mz}) v->resize(count);
+}
+
+void GraspBatch::set(std::size_t g, const Contact* contacts, const Wrench& w) {
+  for (int j = 0; j < n; ++j) {
+    const std::size_t k = at(j, g);
+    px[k] = contacts[j].p_OC.x();
+    py[k] = contacts[j].p_OC.y();
+    pz[k] = contacts[j].p_OC.z();
+    mu[k] = contacts[j].mu;
+  }
+  const Eigen::Vector3d M_O = w.moment_about(Eigen::Vector3d::Zero());
+  fx[g] = w.force_O.x();
+  fy[g] = w.force_O.y();
+  fz[g] = w.force_O.z();
+  mx[g] = M_O.x();
+  my[g] = M_O.y();
+  mz[g] = M_O.z();
+}
+
+Contact GraspBatch::contact(int j, std::size_t g) const {
+  const std::size_t k = at(j, g);
+  Contact c;
+  c.p_OC = Eigen::Vector3d(px[k], py[k], pz[k]);
+  c.mu = mu[k];
+  return c;  // normal_O stays NaN: unknown
+}
+
+Wrench GraspBatch::load(std::size_t g) const {
+  Wrench w;
+  w.force_O = Eigen::Vector3d(fx[g], fy[g], fz[g]);
+  w.p_OP = Eigen::Vector3d::Zero();
+  w.couple_O = Eigen::Vector3d(mx[g], my[g], mz[g]);
+  return w;
+}
+
+namespace {
+
+void check_sizes(const GraspBatch& b) {
+  if (b.n < kBatchMinContacts || b.n > kBatchMaxContacts)
+    throw std::invalid_argument("GraspBatch: n must be in 2..8, got " + std::to_string(b.n));
+  const std::size_t nc = static_cast<std::size_t>(b.n) * b.count;
+  const char* names[] = {"px", "py", "pz", "mu", "fx", "fy", "fz", "mx", "my", "mz"};
+  const std::vector<double>* arrays[] = {&b.px, &b.py, &b.pz, &b.mu, &b.fx,
+                                         &b.fy, &b.fz, &b.mx, &b.my, &b.mz};
+  for (int a = 0; a < 10; ++a) {
+    const std::size_t want = a < 4 ? nc : b.count;
+    if (arrays[a]->size() != want)
+      throw std::invalid_argument(std::string("GraspBatch: ") + names[a] + " has " +
+                                  std::to_string(arrays[a]->size()) + " entries, expected " +
+                                  std::to_string(want));
+  }
+}
+
+}  // namespace
+
+void validate_batch(const GraspBatch& b) {
+  check_sizes(b);
+  Contact cs[kBatchMaxContacts];
+  for (std::size_t g = 0; g < b.count; ++g) {
+    for (int j = 0; j < b.n; ++j) cs[j] = b.contact(j, g);
+    try {
+      validate_problem(cs, b.n, b.load(g));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("grasps[" + std::to_string(g) + "]: " + e.what());
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------
+// The vectorised kernel.
+//
+// It evaluates the one-grasp fast path (solve_fast in src/force_distribution.cpp) with
+// the same operations in the same order, and without FMA contraction (the pragma
+// below; the library is built for baseline x86-64, which has no FMA), so every value
+// and every degeneracy test is bit-identical to the one-grasp path. That matters:
+// the 2x2 solve of eq. 8 amplifies any rounding difference by the condition number of
+// S, which exceeds 1e5 in a few per cent of ordinary three-finger grasps (the
+// projected triangle is thin when the wrench axis nearly lies in the contact plane).
+// A grasp on which solve_fast would give up (pure couple or zero load, collinear
+// projected contacts, a contact at the centroid) is flagged and re-solved afterwards by
+// solve_force_distribution itself, as is every n = 2 grasp (eq. 8 is rank-deficient).
+// KEEP IN STEP with solve_fast: ForceDistributionBatch tests compare the two.
+// ---------------------------------------------------------------------------------
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off", "no-trapping-math")
+
+namespace {
+
+constexpr double kDegenerate = 1e-12;  // as src/force_distribution.cpp
+
+// The kernel's arguments (restrict: inputs and outputs never overlap).
+#define GRASP_BATCH_PARAMS                                                              \
+  std::size_t count, const double* __restrict px, const double* __restrict py,          \
+      const double* __restrict pz, const double* __restrict mu,                         \
+      const double* __restrict fx, const double* __restrict fy,                         \
+      const double* __restrict fz, const double* __restrict mx,                         \
+      const double* __restrict my, const double* __restrict mz, double* __restrict oFx, \
+      double* __restrict oFy, double* __restrict oFz, double* __restrict oFI,           \
+      double* __restrict otan, double* __restrict oscale, std::uint8_t* __restrict ook
+#define GRASP_BATCH_ARGS \
+  count, px, py, pz, mu, fx, fy, fz, mx, my, mz, oFx, oFy, oFz, oFI, otan, oscale, ook
+
+// std::max(a, b) without the header template (whose definition carries other options).
+inline __attribute__((always_inline)) double max2(double a, double b) { return a < b ? b : a; }
+
+template <int N>
+inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
+  static_assert(N >= 3 && N <= kBatchMaxContacts, "the closed form needs n >= 3");
+  const double inv_n = 1.0 / N;
+#pragma GCC ivdep
+  for (std::size_t g = 0; g < count; ++g) {
+    // Centroid, contact offsets r_i = p_i - O, grasp size.
+    double rx[N], ry[N], rz[N];
+    double Ox = 0, Oy = 0, Oz = 0;
+#pragma GCC unroll 8
+    for (int i = 0; i < N; ++i) {
+      rx[i] = px[i * count + g];
+      ry[i] = py[i * count + g];
+      rz[i] = pz[i * count + g];
+      Ox += rx[i];
+      Oy += ry[i];
+      Oz += rz[i];
+    }
+    Ox *= inv_n;
+    Oy *= inv_n;
+    Oz *= inv_n;
+    const double Fx = fx[g], Fy = fy[g], Fz = fz[g];
+    // Moment about the centroid, (P - O) x F + C, with P = 0 and C = M_O.
+    const double Px = 0.0 - Ox, Py = 0.0 - Oy, Pz = 0.0 - Oz;
+    const double Mx = Py * Fz - Pz * Fy + mx[g];
+    const double My = Pz * Fx - Px * Fz + my[g];
+    const double Mz = Px * Fy - Py * Fx + mz[g];
+    const double f2 = Fx * Fx + Fy * Fy + Fz * Fz;
+    const double m2 = Mx * Mx + My * My + Mz * Mz;
+    double L2 = 0;
+#pragma GCC unroll 8
+    for (int i = 0; i < N; ++i) {
+      rx[i] = rx[i] - Ox;
+      ry[i] = ry[i] - Oy;
+      rz[i] = rz[i] - Oz;
+      L2 += rx[i] * rx[i] + ry[i] * ry[i] + rz[i] * rz[i];
+    }
+    bool ok = (f2 * L2 * inv_n > 1e-24 * m2) & (L2 > 0);  // else a pure couple or no load
+
+    const double f = __builtin_sqrt(f2);
+    const double inv_f = 1.0 / f;
+    const double ux = Fx * inv_f, uy = Fy * inv_f, uz = Fz * inv_f;
+    const double c = ux * Mx + uy * My + uz * Mz;
+    const double inv_f2 = inv_f * inv_f;
+    const double ax = (Fy * Mz - Fz * My) * inv_f2;
+    const double ay = (Fz * Mx - Fx * Mz) * inv_f2;
+    const double az = (Fx * My - Fy * Mx) * inv_f2;
+    // Body frame (Duff et al.), columns X_B, Y_B, Z_B = u.
+    const double sign = __builtin_copysign(1.0, uz);
+    const double fa = -1.0 / (sign + uz);
+    const double fb = ux * uy * fa;
+    const double Xx = 1.0 + sign * ux * ux * fa, Xy = sign * fb, Xz = -sign * ux;
+    const double Yx = fb, Yy = sign + uy * uy * fa, Yz = -uy;
+    const double xs = Xx * ax + Xy * ay + Xz * az;
+    const double ys = Yx * ax + Yy * ay + Yz * az;
+
+    double x[N], y[N], z[N];
+    double Sxx = 0, Syy = 0, Sxy = 0;
+#pragma GCC unroll 8
+    for (int i = 0; i < N; ++i) {
+      x[i] = Xx * rx[i] + Xy * ry[i] + Xz * rz[i];
+      y[i] = Yx * rx[i] + Yy * ry[i] + Yz * rz[i];
+      z[i] = ux * rx[i] + uy * ry[i] + uz * rz[i];
+      Sxx += x[i] * x[i];
+      Syy += y[i] * y[i];
+      Sxy += x[i] * y[i];
+    }
+    const double nI = Sxx + Syy;
+    const double det = Sxx * Syy - Sxy * Sxy;
+    ok &= det > kDegenerate * nI * nI;  // else the projected contacts are collinear
+
+    // Method I planar forces (eq. 4), then F_z (eq. 8) in the basis (1, x, y).
+    const double k = c / nI;
+    double zFx = 0, zFy = 0;
+#pragma GCC unroll 8
+    for (int i = 0; i < N; ++i) {
+      zFx -= z[i] * k * y[i];
+      zFy += z[i] * k * x[i];
+    }
+    const double gx = zFx + xs * f, gy = zFy + ys * f;
+    const double inv_det = 1.0 / det;
+    const double wx = (Syy * gx - Sxy * gy) * inv_det;
+    const double wy = (Sxx * gy - Sxy * gx) * inv_det;
+    const double fz_mean = f * inv_n;
+
+    // Eq. 20 without normalising e_i: s = max_i (T_i / mu_i + A_i) / d_i^2.
+    double Fzb[N], A[N], T[N], D2[N];
+    double s = 0;
+    const double min_d2 = 1e-18 * L2 * inv_n;
+#pragma GCC unroll 8
+    for (int i = 0; i < N; ++i) {
+      const double planar_d2 = x[i] * x[i] + y[i] * y[i];
+      const double d2 = planar_d2 + z[i] * z[i];
+      ok &= d2 > min_d2;  // else contact i sits at the centroid
+      D2[i] = d2;
+      Fzb[i] = fz_mean + x[i] * wx + y[i] * wy;
+      A[i] = Fzb[i] * z[i];
+      const double Feq2 = k * k * planar_d2 + Fzb[i] * Fzb[i];
+      T[i] = __builtin_sqrt(max2(d2 * Feq2 - A[i] * A[i], 0.0));
+      const double m = mu[i * count + g];
+      s = max2(s, max2(T[i] + m * A[i], 0.0) / (m * d2));
+    }
+
+    // Forces in O: R (Feq_B) - s r_i; F_iI = s d_i; tan(phi) = T_i / (s d_i^2 - A_i).
+#pragma GCC unroll 8
+    for (int i = 0; i < N; ++i) {
+      const double bx = -k * y[i], by = k * x[i], bz = Fzb[i];
+      const double qx = Xx * bx + Yx * by + ux * bz;
+      const double qy = Xy * bx + Yy * by + uy * bz;
+      const double qz = Xz * bx + Yz * by + uz * bz;
+      const double Ix = -s * rx[i], Iy = -s * ry[i], Iz = -s * rz[i];
+      oFx[i * count + g] = qx + Ix;
+      oFy[i * count + g] = qy + Iy;
+      oFz[i * count + g] = qz + Iz;
+      oFI[i * count + g] = s * __builtin_sqrt(D2[i]);
+      const double normal_scaled = s * D2[i] - A[i];
+      // friction_ratio(T, normal_scaled): NaN when the finger would pull. The
+      // quotient is formed unconditionally so that the loop if-converts.
+      const double ratio = T[i] / normal_scaled;
+      const double no_force = (normal_scaled == 0.0) & (T[i] == 0.0) ? 0.0 : kNaN;
+      otan[i * count + g] = normal_scaled > 0.0 ? ratio : no_force;
+    }
+    oscale[g] = s;
+    ook[g] = ok;
+  }
+}
+
+#define GRASP_BATCH_KERNEL(N)                                                   \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), noinline)) void   \
+  kernel##N(GRASP_BATCH_PARAMS) {                                               \
+    kernel_body<N>(GRASP_BATCH_ARGS);                                           \
+  }
+GRASP_BATCH_KERNEL(3)
+GRASP_BATCH_KERNEL(4)
+GRASP_BATCH_KERNEL(5)
+GRASP_BATCH_KERNEL(6)
+GRASP_BATCH_KERNEL(7)
+GRASP_BATCH_KERNEL(8)
+#undef GRASP_BATCH_KERNEL
+
+}  // namespace
+
+#pragma GCC pop_options
+
+namespace {
+
+// Re-solves grasp g with the one-grasp solver and stores its answer.
+void solve_one(const GraspBatch& b, std::size_t g, ForceDistribution* d, GraspBatchResult* r) {
+  Contact cs[kBatchMaxContacts];
+  for (int j = 0; j < b.n; ++j) cs[j] = b.contact(j, g);
+  SolveOptions o;
+  o.method = Method::kI;
+  o.interaction = Interaction::kCentroid;
+  solve_force_distribution(cs, b.n, b.load(g), o, d);
+  for (int j = 0; j < b.n; ++j) {
+    const std::size_t k = b.at(j, g);
+    const ContactForces& c = d->contacts[j];
+    r->Fx[k] = c.force_O.x();
+    r->Fy[k] = c.force_O.y();
+    r->Fz[k] = c.force_O.z();
+    r->interaction[k] = c.interaction_magnitude;
+    r->tan_phi_predicted[k] = c.tan_phi_predicted;
+  }
+  r->scale[g] = d->scale;
+  r->feasible[g] = d->feasible ? 1 : 0;
+  r->reason[g] = static_cast<std::uint8_t>(d->reason);
+}
+
+}  // namespace
+
+void solve_batch(const GraspBatch& b, GraspBatchResult* r) {
+  check_sizes(b);
+  const std::size_t count = b.count;
+  const std::size_t nc = static_cast<std::size_t>(b.n) * count;
+  r->n = b.n;
+  r->count = count;
+  // vector::resize to the current size neither allocates nor touches the data.
+  for (std::vector<double>* v : {&r->Fx, &r->Fy, &r->Fz, &r->interaction, &r->tan_phi_predicted})
+    v->resize(nc);
+  r->scale.resize(count);
+  r->feasible.resize(count);
+  r->reason.resize(count);
+  r->fallback_count = 0;
+  if (count == 0) return;
+
+  std::uint8_t* ok = r->feasible.data();
+  switch (b.n) {
+#define GRASP_BATCH_CALL(N)                                                                  \
+  case N:                                                                                    \
+    kernel##N(count, b.px.data(), b.py.data(), b.pz.data(), b.mu.data(), b.fx.data(),        \
+              b.fy.data(), b.fz.data(), b.mx.data(), b.my.data(), b.mz.data(), r->Fx.data(), \
+              r->Fy.data(), r->Fz.data(), r->interaction.data(),                             \
+              r->tan_phi_predicted.data(), r->scale.data(), ok);                             \
+    break;
+    GRASP_BATCH_CALL(3)
+    GRASP_BATCH_CALL(4)
+    GRASP_BATCH_CALL(5)
+    GRASP_BATCH_CALL(6)
+    GRASP_BATCH_CALL(7)
+    GRASP_BATCH_CALL(8)
+#undef GRASP_BATCH_CALL
+    default:  // n = 2: eq. 8 is rank-deficient, every grasp takes the one-grasp path
+      std::memset(ok, 0, count);
+      break;
+  }
+  std::memset(r->reason.data(), static_cast<int>(Infeasibility::kNone), count);
+
+  // Re-solve the flagged grasps (feasible[g] == 0 so far), scanning 8 flags at a time.
+  ForceDistribution d;
+  constexpr std::uint64_t kAllOk = 0x0101010101010101ull;
+  std::size_t g = 0;
+  for (; g + 8 <= count; g += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, ok + g, 8);
+    if (word == kAllOk) continue;
+    for (std::size_t h = g; h < g + 8; ++h)
+      if (!ok[h]) {
+        solve_one(b, h, &d, r);
+        ++r->fallback_count;
+      }
+  }
+  for (; g < count; ++g)
+    if (!ok[g]) {
+      solve_one(b, g, &d, r);
+      ++r->fallback_count;
+    }
+}
+
+}  // namespace grasp

@@ -125,6 +125,7 @@ SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
       if (c.normal_O.norm() < 1e-9)
         fail(source, name + ".normal",
              "has zero length; give the outward unit surface normal or omit it");
+      c.normal_O.normalize();  // any length is accepted in JSON
     }
     c.mu = mu_default;
     if (const json* mu = find(cj, "mu")) {

@@ -24,7 +24,7 @@ inline constexpr int kMaxContacts = 16;
 /// One fingertip point contact, in the object frame O.
 struct Contact {
   Eigen::Vector3d p_OC{kNaN, kNaN, kNaN};      ///< contact position [m]
-  Eigen::Vector3d normal_O{kNaN, kNaN, kNaN};  ///< OUTWARD unit surface normal; NaN = unknown
+  Eigen::Vector3d normal_O{kNaN, kNaN, kNaN};  ///< OUTWARD UNIT surface normal; NaN = unknown
   double mu{kNaN};                             ///< Coulomb friction coefficient, > 0
 
   bool has_normal() const { return !normal_O.array().isNaN().any(); }
@@ -113,8 +113,7 @@ std::ostream& operator<<(std::ostream& os, const ForceDistribution& d);
 
 /// Throws std::invalid_argument naming the offending field ("contacts[2].mu") when
 /// the problem is malformed: n < 2 or > kMaxContacts, non-finite values, mu <= 0,
-/// coincident contacts, a zero-length normal. A normal of any other length is accepted
-/// here and normalised by solve_force_distribution.
+/// coincident contacts, a normal that is not of unit length (within 1e-6).
 void validate_problem(const Contact* contacts, int n, const Wrench& load);
 
 /// Solves one grasp. Allocation-free for every Interaction but kLp (and the
