@@ -13,10 +13,15 @@ option(GRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRASP_BUILD_BENCH "Build the Google Benchmark executable" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
+find_package(assimp REQUIRED)
+find_package(fcl REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GRASP_SANITIZE)
@@ -31,10 +36,21 @@ add_library(grasp_core
   src/force_distribution_batch.cpp
   src/optimal.cpp
   src/json_io.cpp
-  src/atomic_file.cpp)
+  src/atomic_file.cpp
+  src/mesh_io.cpp
+  src/surface.cpp
+  src/hand.cpp
+  src/reachability.cpp
+  src/sampler.cpp
+  src/heuristic.cpp
+  src/planner.cpp
+  src/pipeline.cpp)
 target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(grasp_core PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(grasp_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${GLPK_LIBRARY})
+# Heavy libraries stay private: their headers appear in one .cpp each.
+target_link_libraries(grasp_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE ${GLPK_LIBRARY} assimp::assimp fcl CGAL::CGAL OpenSSL::Crypto)
 # sqrt without errno lets g++ vectorize the batched solver's loops.
 set_source_files_properties(src/force_distribution.cpp src/force_distribution_batch.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
@@ -53,11 +69,19 @@ if(GRASP_BUILD_TESTS)
     tests/force_distribution_property_test.cpp
     tests/force_distribution_batch_test.cpp
     tests/optimal_test.cpp
-    tests/json_io_test.cpp)
+    tests/json_io_test.cpp
+    tests/mesh_test.cpp
+    tests/surface_test.cpp
+    tests/hand_test.cpp
+    tests/heuristic_test.cpp
+    tests/planner_test.cpp)
   target_link_libraries(grasp_tests PRIVATE grasp_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(grasp_tests PRIVATE GRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
   # End-to-end tests of the executable: exit codes, messages, atomic output.
   add_test(NAME cli_solve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_solve_test.sh
+           $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli_plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_plan_test.sh
            $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 

@@ -5,8 +5,9 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make python3
-  libeigen3-dev libcli11-dev nlohmann-json3-dev libglpk-dev
+  cmake g++ make python3 python3-jsonschema
+  libeigen3-dev libcli11-dev nlohmann-json3-dev libglpk-dev libssl-dev
+  libassimp-dev libcgal-dev libfcl-dev
   libgtest-dev libbenchmark-dev
 )
 

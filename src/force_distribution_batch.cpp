@@ -1,10 +1,23 @@
 #include "grasp/force_distribution_batch.hpp"
 
+// The kernel's square roots vectorise only without errno (CMake sets -fno-math-errno
+// for this file); with errno g++ guards each one with a branch and keeps the loop scalar.
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__NO_MATH_ERRNO__)
+#warning "force_distribution_batch.cpp should be compiled with -fno-math-errno"
+#endif
+
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace grasp {
+
+std::size_t GraspBatch::padded_stride(std::size_t count) {
+  if (count == 0) return 0;
+  std::size_t s = (count + 7) / 8 * 8;  // whole cache lines
+  if ((s / 8) % 2 == 0) s += 8;         // an odd number of them
+  return s;
+}
 
 void GraspBatch::resize(int n_contacts, std::size_t grasp_count) {
   if (n_contacts < kBatchMinContacts || n_contacts > kBatchMaxContacts)
@@ -12,7 +25,8 @@ void GraspBatch::resize(int n_contacts, std::size_t grasp_count) {
                                 std::to_string(n_contacts));
   n = n_contacts;
   count = grasp_count;
-  const std::size_t nc = static_cast<std::size_t>(n) * count;
+  stride = padded_stride(count);
+  const std::size_t nc = static_cast<std::size_t>(n) * stride;
   for (std::vector<double>* v : {&px, &py, &pz, &mu}) v->resize(nc);
   for (std::vector<double>* v : {&fx, &fy, &fz, &mx, &my, &mz}) v->resize(count);
 }
@@ -55,7 +69,10 @@ namespace {
 void check_sizes(const GraspBatch& b) {
   if (b.n < kBatchMinContacts || b.n > kBatchMaxContacts)
     throw std::invalid_argument("GraspBatch: n must be in 2..8, got " + std::to_string(b.n));
-  const std::size_t nc = static_cast<std::size_t>(b.n) * b.count;
+  if (b.stride < b.count)
+    throw std::invalid_argument("GraspBatch: stride " + std::to_string(b.stride) +
+                                " is smaller than count " + std::to_string(b.count));
+  const std::size_t nc = static_cast<std::size_t>(b.n) * b.stride;
   const char* names[] = {"px", "py", "pz", "mu", "fx", "fy", "fz", "mx", "my", "mz"};
   const std::vector<double>* arrays[] = {&b.px, &b.py, &b.pz, &b.mu, &b.fx,
                                          &b.fy, &b.fz, &b.mx, &b.my, &b.mz};
@@ -86,17 +103,23 @@ void validate_batch(const GraspBatch& b) {
 // ---------------------------------------------------------------------------------
 // The vectorised kernel.
 //
-// It evaluates the one-grasp fast path (solve_fast in src/force_distribution.cpp) with
-// the same operations in the same order, and without FMA contraction (the pragma
+// It evaluates the one-grasp fast path (solve_fast<N> in src/force_distribution.cpp)
+// with the same operations in the same order and without FMA contraction (the pragma
 // below; the library is built for baseline x86-64, which has no FMA), so every value
-// and every degeneracy test is bit-identical to the one-grasp path. That matters:
-// the 2x2 solve of eq. 8 amplifies any rounding difference by the condition number of
-// S, which exceeds 1e5 in a few per cent of ordinary three-finger grasps (the
-// projected triangle is thin when the wrench axis nearly lies in the contact plane).
-// A grasp on which solve_fast would give up (pure couple or zero load, collinear
-// projected contacts, a contact at the centroid) is flagged and re-solved afterwards by
-// solve_force_distribution itself, as is every n = 2 grasp (eq. 8 is rank-deficient).
-// KEEP IN STEP with solve_fast: ForceDistributionBatch tests compare the two.
+// and every degeneracy test is bit-identical to the one-grasp path. That matters: the
+// 2x2 solve of eq. 8 amplifies any rounding difference by the condition number of S,
+// which exceeds 1e5 in about 1 % of random three-finger grasps (the projected triangle
+// is thin when the wrench axis nearly lies in the contact plane), so merely "equal
+// closed forms" disagree there by far more than 1e-12.
+// Where solve_fast gives up (zero load or pure couple, contacts on the axis, collinear
+// projected contacts, a contact at the centroid, n = 2 with a residual above the
+// tolerance) the kernel marks the grasp (scale = NaN) and solve_batch re-solves it with
+// solve_force_distribution itself.
+// KEEP IN STEP with solve_fast: the ForceDistributionBatch tests compare the two.
+//
+// Branch-free body: every quotient and root is formed for every lane and the results
+// selected (no-trapping-math lets g++ if-convert them); a grasp's outputs are written
+// even when it is marked, and overwritten by the re-solve.
 // ---------------------------------------------------------------------------------
 #pragma GCC push_options
 #pragma GCC optimize("fp-contract=off", "no-trapping-math")
@@ -107,33 +130,35 @@ constexpr double kDegenerate = 1e-12;  // as src/force_distribution.cpp
 
 // The kernel's arguments (restrict: inputs and outputs never overlap).
 #define GRASP_BATCH_PARAMS                                                              \
-  std::size_t count, const double* __restrict px, const double* __restrict py,          \
+  std::size_t count, std::size_t stride, const double* __restrict px, const double* __restrict py,          \
       const double* __restrict pz, const double* __restrict mu,                         \
       const double* __restrict fx, const double* __restrict fy,                         \
       const double* __restrict fz, const double* __restrict mx,                         \
       const double* __restrict my, const double* __restrict mz, double* __restrict oFx, \
       double* __restrict oFy, double* __restrict oFz, double* __restrict oFI,           \
-      double* __restrict otan, double* __restrict oscale, std::uint8_t* __restrict ook
+      double* __restrict otan, double* __restrict oscale
 #define GRASP_BATCH_ARGS \
-  count, px, py, pz, mu, fx, fy, fz, mx, my, mz, oFx, oFy, oFz, oFI, otan, oscale, ook
+  count, stride, px, py, pz, mu, fx, fy, fz, mx, my, mz, oFx, oFy, oFz, oFI, otan, oscale
 
 // std::max(a, b) without the header template (whose definition carries other options).
 inline __attribute__((always_inline)) double max2(double a, double b) { return a < b ? b : a; }
 
 template <int N>
 inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
-  static_assert(N >= 3 && N <= kBatchMaxContacts, "the closed form needs n >= 3");
-  const double inv_n = 1.0 / N;
+  static_assert(N >= 2 && N <= kBatchMaxContacts, "n = 2..8");
+  constexpr int n = N;
+  const double tolerance = 1e-9;  // SolveOptions::feasibility_tolerance's default
+  const double inv_n = 1.0 / n;
 #pragma GCC ivdep
   for (std::size_t g = 0; g < count; ++g) {
     // Centroid, contact offsets r_i = p_i - O, grasp size.
     double rx[N], ry[N], rz[N];
     double Ox = 0, Oy = 0, Oz = 0;
 #pragma GCC unroll 8
-    for (int i = 0; i < N; ++i) {
-      rx[i] = px[i * count + g];
-      ry[i] = py[i * count + g];
-      rz[i] = pz[i * count + g];
+    for (int i = 0; i < n; ++i) {
+      rx[i] = px[i * stride + g];
+      ry[i] = py[i * stride + g];
+      rz[i] = pz[i * stride + g];
       Ox += rx[i];
       Oy += ry[i];
       Oz += rz[i];
@@ -151,7 +176,7 @@ inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
     const double m2 = Mx * Mx + My * My + Mz * Mz;
     double L2 = 0;
 #pragma GCC unroll 8
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       rx[i] = rx[i] - Ox;
       ry[i] = ry[i] - Oy;
       rz[i] = rz[i] - Oz;
@@ -176,10 +201,11 @@ inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
     const double xs = Xx * ax + Xy * ay + Xz * az;
     const double ys = Yx * ax + Yy * ay + Yz * az;
 
+    // Contacts in B, and the moment matrix S.
     double x[N], y[N], z[N];
     double Sxx = 0, Syy = 0, Sxy = 0;
 #pragma GCC unroll 8
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       x[i] = Xx * rx[i] + Xy * ry[i] + Xz * rz[i];
       y[i] = Yx * rx[i] + Yy * ry[i] + Yz * rz[i];
       z[i] = ux * rx[i] + uy * ry[i] + uz * rz[i];
@@ -188,29 +214,38 @@ inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
       Sxy += x[i] * y[i];
     }
     const double nI = Sxx + Syy;
+    ok &= nI > kDegenerate * L2;  // else the contacts lie on the axis
     const double det = Sxx * Syy - Sxy * Sxy;
-    ok &= det > kDegenerate * nI * nI;  // else the projected contacts are collinear
+    if (N > 2) ok &= det > kDegenerate * nI * nI;  // else the projected contacts are collinear
 
     // Method I planar forces (eq. 4), then F_z (eq. 8) in the basis (1, x, y).
     const double k = c / nI;
     double zFx = 0, zFy = 0;
 #pragma GCC unroll 8
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       zFx -= z[i] * k * y[i];
       zFy += z[i] * k * x[i];
     }
     const double gx = zFx + xs * f, gy = zFy + ys * f;
-    const double inv_det = 1.0 / det;
-    const double wx = (Syy * gx - Sxy * gy) * inv_det;
-    const double wy = (Sxx * gy - Sxy * gx) * inv_det;
+    double wx, wy;
+    if constexpr (N == 2) {
+      // S has rank one: eq. 8's least-squares answer; the residual below judges it.
+      const double w = 2.0 * (x[0] * gx + y[0] * gy) / (nI * nI);
+      wx = w * x[0];
+      wy = w * y[0];
+    } else {
+      wx = (Syy * gx - Sxy * gy) / det;
+      wy = (Sxx * gy - Sxy * gx) / det;
+    }
     const double fz_mean = f * inv_n;
 
-    // Eq. 20 without normalising e_i: s = max_i (T_i / mu_i + A_i) / d_i^2.
+    // Eq. 20 without normalising e_i: with d_i^2 = |q_i|^2, A_i = F_iz z_i and
+    // T_i = tang_i d_i, s = max_i (T_i / mu_i + A_i) / d_i^2.
     double Fzb[N], A[N], T[N], D2[N];
     double s = 0;
     const double min_d2 = 1e-18 * L2 * inv_n;
 #pragma GCC unroll 8
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       const double planar_d2 = x[i] * x[i] + y[i] * y[i];
       const double d2 = planar_d2 + z[i] * z[i];
       ok &= d2 > min_d2;  // else contact i sits at the centroid
@@ -219,31 +254,57 @@ inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
       A[i] = Fzb[i] * z[i];
       const double Feq2 = k * k * planar_d2 + Fzb[i] * Fzb[i];
       T[i] = __builtin_sqrt(max2(d2 * Feq2 - A[i] * A[i], 0.0));
-      const double m = mu[i * count + g];
+      const double m = mu[i * stride + g];
       s = max2(s, max2(T[i] + m * A[i], 0.0) / (m * d2));
     }
 
-    // Forces in O: R (Feq_B) - s r_i; F_iI = s d_i; tan(phi) = T_i / (s d_i^2 - A_i).
+    // Forces in O: R Feq_B - s r_i; F_iI = s d_i; tan(phi) = T_i / (s d_i^2 - A_i).
+    double sFx = 0, sFy = 0, sFz = 0, sMx = 0, sMy = 0, sMz = 0;
 #pragma GCC unroll 8
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n; ++i) {
       const double bx = -k * y[i], by = k * x[i], bz = Fzb[i];
       const double qx = Xx * bx + Yx * by + ux * bz;
       const double qy = Xy * bx + Yy * by + uy * bz;
       const double qz = Xz * bx + Yz * by + uz * bz;
       const double Ix = -s * rx[i], Iy = -s * ry[i], Iz = -s * rz[i];
-      oFx[i * count + g] = qx + Ix;
-      oFy[i * count + g] = qy + Iy;
-      oFz[i * count + g] = qz + Iz;
-      oFI[i * count + g] = s * __builtin_sqrt(D2[i]);
+      const double Gx = qx + Ix, Gy = qy + Iy, Gz = qz + Iz;
+      oFx[i * stride + g] = Gx;
+      oFy[i * stride + g] = Gy;
+      oFz[i * stride + g] = Gz;
+      oFI[i * stride + g] = s * __builtin_sqrt(D2[i]);
       const double normal_scaled = s * D2[i] - A[i];
       // friction_ratio(T, normal_scaled): NaN when the finger would pull. The
-      // quotient is formed unconditionally so that the loop if-converts.
+      // quotient is formed unconditionally so that the loop if-converts, and the
+      // test (normal_scaled == 0 && T == 0) is spelled so g++ 12 keeps it in the
+      // vector domain.
       const double ratio = T[i] / normal_scaled;
-      const double no_force = (normal_scaled == 0.0) & (T[i] == 0.0) ? 0.0 : kNaN;
-      otan[i * count + g] = normal_scaled > 0.0 ? ratio : no_force;
+      const double no_force = __builtin_fabs(normal_scaled) + T[i] == 0.0 ? 0.0 : kNaN;
+      otan[i * stride + g] = normal_scaled > 0.0 ? ratio : no_force;
+      if constexpr (N == 2) {
+        sFx += Gx;
+        sFy += Gy;
+        sFz += Gz;
+        sMx += ry[i] * Gz - rz[i] * Gy;
+        sMy += rz[i] * Gx - rx[i] * Gz;
+        sMz += rx[i] * Gy - ry[i] * Gx;
+      }
     }
-    oscale[g] = s;
-    ook[g] = ok;
+    if constexpr (N == 2) {
+      // Two contacts carry only loads without a moment about their line: the
+      // one-grasp path keeps its answer only when it balances the load.
+      const double L = __builtin_sqrt(L2 * inv_n);
+      const double residual_force = __builtin_sqrt(
+          (sFx - Fx) * (sFx - Fx) + (sFy - Fy) * (sFy - Fy) + (sFz - Fz) * (sFz - Fz));
+      const double residual_moment = __builtin_sqrt(
+          (sMx - Mx) * (sMx - Mx) + (sMy - My) * (sMy - My) + (sMz - Mz) * (sMz - Mz));
+      const double scale = f + __builtin_sqrt(m2) / L + s * L * n;
+      const double residual_relative = (residual_force + residual_moment / L) / scale;
+      ok &= residual_relative <= tolerance;
+    }
+    // s is never NaN (max2 keeps the running maximum against NaN), so NaN marks a
+    // grasp for the one-grasp path. No byte store here: a uint8 output would make
+    // the vectoriser process 64 grasps at a time and spill everything.
+    oscale[g] = ok ? s : kNaN;
   }
 }
 
@@ -252,6 +313,7 @@ inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
   kernel##N(GRASP_BATCH_PARAMS) {                                               \
     kernel_body<N>(GRASP_BATCH_ARGS);                                           \
   }
+GRASP_BATCH_KERNEL(2)
 GRASP_BATCH_KERNEL(3)
 GRASP_BATCH_KERNEL(4)
 GRASP_BATCH_KERNEL(5)
@@ -293,9 +355,10 @@ void solve_one(const GraspBatch& b, std::size_t g, ForceDistribution* d, GraspBa
 void solve_batch(const GraspBatch& b, GraspBatchResult* r) {
   check_sizes(b);
   const std::size_t count = b.count;
-  const std::size_t nc = static_cast<std::size_t>(b.n) * count;
+  const std::size_t nc = static_cast<std::size_t>(b.n) * b.stride;
   r->n = b.n;
   r->count = count;
+  r->stride = b.stride;
   // vector::resize to the current size neither allocates nor touches the data.
   for (std::vector<double>* v : {&r->Fx, &r->Fy, &r->Fz, &r->interaction, &r->tan_phi_predicted})
     v->resize(nc);
@@ -305,15 +368,15 @@ void solve_batch(const GraspBatch& b, GraspBatchResult* r) {
   r->fallback_count = 0;
   if (count == 0) return;
 
-  std::uint8_t* ok = r->feasible.data();
   switch (b.n) {
 #define GRASP_BATCH_CALL(N)                                                                  \
   case N:                                                                                    \
-    kernel##N(count, b.px.data(), b.py.data(), b.pz.data(), b.mu.data(), b.fx.data(),        \
+    kernel##N(count, b.stride, b.px.data(), b.py.data(), b.pz.data(), b.mu.data(), b.fx.data(),        \
               b.fy.data(), b.fz.data(), b.mx.data(), b.my.data(), b.mz.data(), r->Fx.data(), \
               r->Fy.data(), r->Fz.data(), r->interaction.data(),                             \
-              r->tan_phi_predicted.data(), r->scale.data(), ok);                             \
+              r->tan_phi_predicted.data(), r->scale.data());                                 \
     break;
+    GRASP_BATCH_CALL(2)
     GRASP_BATCH_CALL(3)
     GRASP_BATCH_CALL(4)
     GRASP_BATCH_CALL(5)
@@ -321,28 +384,26 @@ void solve_batch(const GraspBatch& b, GraspBatchResult* r) {
     GRASP_BATCH_CALL(7)
     GRASP_BATCH_CALL(8)
 #undef GRASP_BATCH_CALL
-    default:  // n = 2: eq. 8 is rank-deficient, every grasp takes the one-grasp path
-      std::memset(ok, 0, count);
-      break;
   }
+  std::memset(r->feasible.data(), 1, count);
   std::memset(r->reason.data(), static_cast<int>(Infeasibility::kNone), count);
 
-  // Re-solve the flagged grasps (feasible[g] == 0 so far), scanning 8 flags at a time.
+  // Re-solve the grasps the kernel marked (scale NaN), scanning 8 at a time.
+  const double* scale = r->scale.data();
   ForceDistribution d;
-  constexpr std::uint64_t kAllOk = 0x0101010101010101ull;
   std::size_t g = 0;
   for (; g + 8 <= count; g += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, ok + g, 8);
-    if (word == kAllOk) continue;
+    bool any = false;
+    for (std::size_t h = g; h < g + 8; ++h) any |= scale[h] != scale[h];
+    if (!any) continue;
     for (std::size_t h = g; h < g + 8; ++h)
-      if (!ok[h]) {
+      if (scale[h] != scale[h]) {
         solve_one(b, h, &d, r);
         ++r->fallback_count;
       }
   }
   for (; g < count; ++g)
-    if (!ok[g]) {
+    if (scale[g] != scale[g]) {
       solve_one(b, g, &d, r);
       ++r->fallback_count;
     }

@@ -90,6 +90,24 @@ json parse_json_text(const std::string& text, const std::string& source) {
   }
 }
 
+Wrench parse_wrench(const json& j, const std::string& source, const std::string& field) {
+  if (!j.is_object()) fail(source, field, "must be an object, got " + type_of(j));
+  Wrench w;
+  const json* force = find(j, "force");
+  if (!force) fail(source, field + ".force", "missing; give [fx, fy, fz] in newtons");
+  w.force_O = read_vec3(*force, source, field + ".force");
+  if (const json* pt = find(j, "point")) w.p_OP = read_vec3(*pt, source, field + ".point");
+  if (const json* cp = find(j, "couple")) w.couple_O = read_vec3(*cp, source, field + ".couple");
+  return w;
+}
+
+Wrench read_load_file(const std::string& path) {
+  const json doc = parse_json_text(read_text_file(path), path);
+  // Either the wrench itself or a document with a "load" key (a solve problem).
+  if (doc.is_object() && doc.contains("load")) return parse_wrench(doc["load"], path, "load");
+  return parse_wrench(doc, path, "(top level)");
+}
+
 SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
   if (!doc.is_object())
     fail(source, "(top level)", "must be a JSON object with \"contacts\" and \"load\", got " +
@@ -140,13 +158,7 @@ SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
   const json* load = find(doc, "load");
   if (!load)
     fail(source, "load", "missing; give {\"force\": [fx,fy,fz], \"point\": [..], \"couple\": [..]}");
-  if (!load->is_object()) fail(source, "load", "must be an object, got " + type_of(*load));
-  const json* force = find(*load, "force");
-  if (!force) fail(source, "load.force", "missing; give [fx, fy, fz] in newtons");
-  p.load.force_O = read_vec3(*force, source, "load.force");
-  if (const json* pt = find(*load, "point")) p.load.p_OP = read_vec3(*pt, source, "load.point");
-  if (const json* cp = find(*load, "couple"))
-    p.load.couple_O = read_vec3(*cp, source, "load.couple");
+  p.load = parse_wrench(*load, source, "load");
 
   try {
     validate_problem(p.contacts.data(), static_cast<int>(p.contacts.size()), p.load);

@@ -27,6 +27,14 @@ struct SolveProblem {
 ///   "hex_nut.json: contacts[1].mu: must be a number > 0, got -0.2".
 SolveProblem parse_solve_problem(const nlohmann::json& doc, const std::string& source);
 
+/// Reads a wrench {"force": [..], "point"?: [..], "couple"?: [..]}; `field` names it
+/// in messages. @throws std::invalid_argument.
+Wrench parse_wrench(const nlohmann::json& j, const std::string& source, const std::string& field);
+
+/// Reads a --load file: a wrench object, or any document with a "load" wrench.
+/// @throws std::invalid_argument naming the file and field.
+Wrench read_load_file(const std::string& path);
+
 /// Parses text as JSON. @throws std::invalid_argument "source: not valid JSON: ...".
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 

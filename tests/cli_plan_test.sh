@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# End-to-end tests of `grasp plan`: output against the JSON Schema, exit codes
+# and messages for bad input, determinism across thread counts, atomic output.
+# Usage: cli_plan_test.sh GRASP_BINARY SOURCE_ROOT
+set -u
+grasp=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+py=/usr/bin/python3
+
+# run NAME EXPECTED_EXIT NEEDLE ARGS...: exit code, stderr needle, and for exit 2
+# an empty stdout.
+run() {
+  local name=$1 want=$2 needle=$3
+  shift 3
+  "$grasp" "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" != "$want" ]; then bad "$name: exit $got, wanted $want; stderr: $(head -c 300 "$tmp/err")"; return; fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" "$tmp/err"; then bad "$name: stderr lacks '$needle': $(head -c 300 "$tmp/err")"; return; fi
+  if [ "$want" = 2 ] && [ -s "$tmp/out" ]; then bad "$name: stdout not empty on exit 2"; return; fi
+  ok
+}
+
+validate() {  # FILE: the document matches the shipped schema
+  "$py" - "$root/schema/plan.schema.json" "$1" <<'PY'
+import json, sys, jsonschema
+schema = json.load(open(sys.argv[1])); doc = json.load(open(sys.argv[2]))
+jsonschema.Draft202012Validator(schema).validate(doc)
+PY
+}
+
+# A good plan validates against the schema and finds holding grasps.
+for mesh in box.obj cylinder.obj sphere.obj mug.obj hex_nut.obj; do
+  [ -f "$root/meshes/$mesh" ] || { bad "meshes/$mesh missing"; continue; }
+  "$grasp" plan "$root/meshes/$mesh" --candidates 300 --seed 3 >"$tmp/plan.json" 2>"$tmp/err"
+  rc=$?
+  if [ $rc != 0 ]; then bad "plan $mesh: exit $rc: $(head -c 300 "$tmp/err")"; continue; fi
+  if validate "$tmp/plan.json" 2>"$tmp/verr"; then ok; else bad "plan $mesh: schema: $(tail -3 "$tmp/verr")"; fi
+  "$py" -c "
+import json,sys; d=json.load(open('$tmp/plan.json'))
+assert d['grasps'] and d['grasps'][0]['holds'], 'no holding grasp'
+assert d['mesh']['watertight'] is True
+assert [g['rank'] for g in d['grasps']] == list(range(1, len(d['grasps'])+1))
+s=[g['score'] for g in d['grasps']]; assert s == sorted(s, reverse=True)
+" 2>"$tmp/perr" && ok || bad "plan $mesh: $(tail -1 "$tmp/perr")"
+done
+
+# Two fingers, a file load, units.
+run "two fingers" 0 "" plan "$root/meshes/cylinder.obj" --fingers 2 --candidates 300
+printf '{"force": [0, 0, 5], "point": [0, 0, 0], "couple": [0, 0, 0.2]}' >"$tmp/load.json"
+run "load file" 0 "" plan "$root/meshes/cylinder.obj" --load "$tmp/load.json" --candidates 300
+"$py" -c "import json; d=json.load(open('$tmp/out')); assert d['load']['source']=='file' and d['load']['couple'][2]==0.2" && ok || bad "load file: not in output"
+run "units mm" 0 "" plan "$root/meshes/box.obj" --scale 1000 --candidates 50
+"$py" -c "import json; d=json.load(open('$tmp/out')); assert abs(d['mesh']['bbox']['max'][0]-30.0)<1e-6, d['mesh']['bbox']" && ok || bad "scale 1000: bbox not scaled"
+
+# Same seed, same grasps, whatever the thread count.
+"$grasp" plan "$root/meshes/mug.obj" --candidates 400 --seed 9 --threads 1 >"$tmp/t1.json" 2>/dev/null
+"$grasp" plan "$root/meshes/mug.obj" --candidates 400 --seed 9 --threads 2 >"$tmp/t2.json" 2>/dev/null
+"$py" -c "
+import json; a=json.load(open('$tmp/t1.json')); b=json.load(open('$tmp/t2.json'))
+assert a['grasps'] == b['grasps'] and a['grasps'], 'grasps differ between 1 and 2 threads'
+assert a['stats']['rejected'] == b['stats']['rejected']
+" && ok || bad "threads: results differ"
+
+# Bad input: exit 2, the file named, nothing on stdout.
+run "missing mesh" 2 "nope.obj" plan "$tmp/nope.obj"
+printf 'solid x\nthis is not stl\n' >"$tmp/garbage.stl"
+run "garbage stl" 2 "garbage.stl" plan "$tmp/garbage.stl"
+head -c 2000 /dev/urandom >"$tmp/random.ply"
+run "random bytes" 2 "random.ply" plan "$tmp/random.ply"
+: >"$tmp/empty.obj"
+run "empty file" 2 "empty.obj" plan "$tmp/empty.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' >"$tmp/points.obj"
+run "no triangles" 2 "points.obj" plan "$tmp/points.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/open.obj"
+run "open mesh without com" 2 "--com" plan "$tmp/open.obj"
+run "too many triangles" 2 "max-triangles" plan "$root/meshes/sphere.obj" --max-triangles 10
+run "bad fingers" 2 "--fingers" plan "$root/meshes/box.obj" --fingers 7
+run "bad hand" 2 "three-finger" plan "$root/meshes/box.obj" --hand nosuchhand
+run "hand cannot take 2" 2 "--fingers" plan "$root/meshes/box.obj" --hand three-finger --fingers 2
+run "bad gravity" 2 "--gravity" plan "$root/meshes/box.obj" --gravity 1,2
+run "bad weights" 2 "--weights" plan "$root/meshes/box.obj" --weights axis=-1
+run "bad strategy" 2 "--strategies" plan "$root/meshes/box.obj" --strategies fancy
+run "bad units" 2 "--units" plan "$root/meshes/box.obj" --units furlong
+printf '{"force": [0, 0]}' >"$tmp/badload.json"
+run "bad load file" 2 "badload.json" plan "$root/meshes/box.obj" --load "$tmp/badload.json"
+
+# Atomic output: a failed run leaves an existing file as it was.
+echo previous >"$tmp/keep.json"
+run "failed run keeps output" 2 "" plan "$tmp/nope.obj" -o "$tmp/keep.json"
+[ "$(cat "$tmp/keep.json")" = previous ] && ok || bad "output file was touched by a failed run"
+run "output file" 0 "" plan "$root/meshes/box.obj" --candidates 50 -o "$tmp/keep.json"
+[ -s "$tmp/out" ] && bad "stdout not empty with -o" || ok
+validate "$tmp/keep.json" && ok || bad "-o output does not validate"
+ls "$tmp" | grep -q '\.tmp\.' && bad "temporary file left behind" || ok
+
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
