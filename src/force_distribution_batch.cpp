@@ -1,9 +1,17 @@
 #include "grasp/force_distribution_batch.hpp"
 
-// The kernel's square roots vectorise only without errno (CMake sets -fno-math-errno
-// for this file); with errno g++ guards each one with a branch and keeps the loop scalar.
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__NO_MATH_ERRNO__)
-#warning "force_distribution_batch.cpp should be compiled with -fno-math-errno"
+// The kernel vectorises only if g++ may treat sqrt as a pure operation: compile this
+// file with -fno-math-errno (else each sqrt gets an errno branch) and without
+// -frounding-math (else sqrt "reads the FP environment" and "clobbers memory"; CGAL's
+// CMake config adds -frounding-math to every target linking it, so append
+// -fno-rounding-math). Either way the results stay right, only about 7x slower.
+#if defined(__GNUC__) && !defined(__clang__)
+#if !defined(__NO_MATH_ERRNO__)
+#warning "compile force_distribution_batch.cpp with -fno-math-errno, or it will not vectorise"
+#endif
+#if defined(__ROUNDING_MATH__)
+#warning "compile force_distribution_batch.cpp with -fno-rounding-math, or it will not vectorise"
+#endif
 #endif
 
 #include <cstring>
@@ -21,8 +29,7 @@ std::size_t GraspBatch::padded_stride(std::size_t count) {
 
 void GraspBatch::resize(int n_contacts, std::size_t grasp_count) {
   if (n_contacts < kBatchMinContacts || n_contacts > kBatchMaxContacts)
-    throw std::invalid_argument("GraspBatch: n must be in 2..8, got " +
-                                std::to_string(n_contacts));
+    throw std::invalid_argument("GraspBatch: n must be in 2..8, got " + std::to_string(n_contacts));
   n = n_contacts;
   count = grasp_count;
   stride = padded_stride(count);
@@ -108,9 +115,9 @@ void validate_batch(const GraspBatch& b) {
 // below; the library is built for baseline x86-64, which has no FMA), so every value
 // and every degeneracy test is bit-identical to the one-grasp path. That matters: the
 // 2x2 solve of eq. 8 amplifies any rounding difference by the condition number of S,
-// which exceeds 1e5 in about 1 % of random three-finger grasps (the projected triangle
+// which exceeds 1e4 in about 2 % of random three-finger grasps (the projected triangle
 // is thin when the wrench axis nearly lies in the contact plane), so merely "equal
-// closed forms" disagree there by far more than 1e-12.
+// closed forms" disagree there by more than 1e-12.
 // Where solve_fast gives up (zero load or pure couple, contacts on the axis, collinear
 // projected contacts, a contact at the centroid, n = 2 with a residual above the
 // tolerance) the kernel marks the grasp (scale = NaN) and solve_batch re-solves it with
@@ -129,16 +136,15 @@ namespace {
 constexpr double kDegenerate = 1e-12;  // as src/force_distribution.cpp
 
 // The kernel's arguments (restrict: inputs and outputs never overlap).
-#define GRASP_BATCH_PARAMS                                                              \
-  std::size_t count, std::size_t stride, const double* __restrict px, const double* __restrict py,          \
-      const double* __restrict pz, const double* __restrict mu,                         \
-      const double* __restrict fx, const double* __restrict fy,                         \
-      const double* __restrict fz, const double* __restrict mx,                         \
-      const double* __restrict my, const double* __restrict mz, double* __restrict oFx, \
-      double* __restrict oFy, double* __restrict oFz, double* __restrict oFI,           \
-      double* __restrict otan, double* __restrict oscale
+#define GRASP_BATCH_PARAMS                                                                   \
+  std::size_t count, std::size_t stride, double tolerance, const double* __restrict px,      \
+      const double* __restrict py, const double* __restrict pz, const double* __restrict mu, \
+      const double* __restrict fx, const double* __restrict fy, const double* __restrict fz, \
+      const double* __restrict mx, const double* __restrict my, const double* __restrict mz, \
+      double* __restrict oFx, double* __restrict oFy, double* __restrict oFz,                \
+      double* __restrict oFI, double* __restrict otan, double* __restrict oscale
 #define GRASP_BATCH_ARGS \
-  count, stride, px, py, pz, mu, fx, fy, fz, mx, my, mz, oFx, oFy, oFz, oFI, otan, oscale
+  count, stride, tolerance, px, py, pz, mu, fx, fy, fz, mx, my, mz, oFx, oFy, oFz, oFI, otan, oscale
 
 // std::max(a, b) without the header template (whose definition carries other options).
 inline __attribute__((always_inline)) double max2(double a, double b) { return a < b ? b : a; }
@@ -147,7 +153,6 @@ template <int N>
 inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
   static_assert(N >= 2 && N <= kBatchMaxContacts, "n = 2..8");
   constexpr int n = N;
-  const double tolerance = 1e-9;  // SolveOptions::feasibility_tolerance's default
   const double inv_n = 1.0 / n;
 #pragma GCC ivdep
   for (std::size_t g = 0; g < count; ++g) {
@@ -308,10 +313,10 @@ inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
   }
 }
 
-#define GRASP_BATCH_KERNEL(N)                                                   \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), noinline)) void   \
-  kernel##N(GRASP_BATCH_PARAMS) {                                               \
-    kernel_body<N>(GRASP_BATCH_ARGS);                                           \
+#define GRASP_BATCH_KERNEL(N)                                                  \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), \
+                 noinline)) void kernel##N(GRASP_BATCH_PARAMS) {               \
+    kernel_body<N>(GRASP_BATCH_ARGS);                                          \
   }
 GRASP_BATCH_KERNEL(2)
 GRASP_BATCH_KERNEL(3)
@@ -367,14 +372,17 @@ void solve_batch(const GraspBatch& b, GraspBatchResult* r) {
   r->reason.resize(count);
   r->fallback_count = 0;
   if (count == 0) return;
+  // n = 2 keeps the closed form only when its residual meets the tolerance that the
+  // re-solves (default SolveOptions) use.
+  const double tolerance = SolveOptions{}.feasibility_tolerance;
 
   switch (b.n) {
-#define GRASP_BATCH_CALL(N)                                                                  \
-  case N:                                                                                    \
-    kernel##N(count, b.stride, b.px.data(), b.py.data(), b.pz.data(), b.mu.data(), b.fx.data(),        \
-              b.fy.data(), b.fz.data(), b.mx.data(), b.my.data(), b.mz.data(), r->Fx.data(), \
-              r->Fy.data(), r->Fz.data(), r->interaction.data(),                             \
-              r->tan_phi_predicted.data(), r->scale.data());                                 \
+#define GRASP_BATCH_CALL(N)                                                                   \
+  case N:                                                                                     \
+    kernel##N(count, b.stride, tolerance, b.px.data(), b.py.data(), b.pz.data(), b.mu.data(), \
+              b.fx.data(), b.fy.data(), b.fz.data(), b.mx.data(), b.my.data(), b.mz.data(),   \
+              r->Fx.data(), r->Fy.data(), r->Fz.data(), r->interaction.data(),                \
+              r->tan_phi_predicted.data(), r->scale.data());                                  \
     break;
     GRASP_BATCH_CALL(2)
     GRASP_BATCH_CALL(3)

@@ -1,5 +1,6 @@
 #include "grasp/json_io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -51,6 +52,54 @@ const json* find(const json& obj, const char* key) {
 }
 
 }  // namespace
+
+namespace {
+void dump_into(const ordered_json& j, int depth, std::string* out) {
+  const auto scalar_array = [](const ordered_json& a) {
+    for (const auto& x : a)
+      if (x.is_structured() && !(x.is_array() && x.size() <= 4 &&
+                                 std::all_of(x.begin(), x.end(),
+                                             [](const ordered_json& y) { return y.is_primitive(); })))
+        return false;
+    return true;
+  };
+  const std::string pad(2 * (depth + 1), ' ');
+  if (j.is_object() && !j.empty()) {
+    *out += "{\n";
+    size_t k = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++k) {
+      *out += pad + ordered_json(it.key()).dump() + ": ";
+      dump_into(it.value(), depth + 1, out);
+      *out += k + 1 < j.size() ? ",\n" : "\n";
+    }
+    *out += std::string(2 * depth, ' ') + "}";
+  } else if (j.is_array() && !j.empty() && !scalar_array(j)) {
+    *out += "[\n";
+    for (size_t k = 0; k < j.size(); ++k) {
+      *out += pad;
+      dump_into(j[k], depth + 1, out);
+      *out += k + 1 < j.size() ? ",\n" : "\n";
+    }
+    *out += std::string(2 * depth, ' ') + "]";
+  } else if (j.is_array()) {
+    // Vectors and small matrices of numbers stay on one line.
+    *out += "[";
+    for (size_t k = 0; k < j.size(); ++k) {
+      if (k) *out += ", ";
+      dump_into(j[k], depth + 1, out);
+    }
+    *out += "]";
+  } else {
+    *out += j.dump();
+  }
+}
+}  // namespace
+
+std::string dump_pretty(const ordered_json& j) {
+  std::string out;
+  dump_into(j, 0, &out);
+  return out + "\n";
+}
 
 ordered_json vec_json(const Eigen::Vector3d& v) {
   return ordered_json::array({num_json(v.x()), num_json(v.y()), num_json(v.z())});

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 #include <openssl/evp.h>
@@ -70,7 +72,7 @@ ordered_json grasp_json(const PlannedGrasp& g, int rank, double mu) {
   j["wrench_axis"] = axis_json(g.forces.axis);
   const Eigen::Quaterniond& q = g.pose.q_OH;
   j["pose"] = {{"position", vec_json(g.pose.p_OH)},
-               {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}},
+               {"quaternion_xyzw", {num_json(q.x()), num_json(q.y()), num_json(q.z()), num_json(q.w())}},
                {"matrix", matrix_json(g.pose.R_OH)}};
   j["scale"] = num_json(g.forces.scale);
   ordered_json contacts = ordered_json::array();
@@ -188,9 +190,28 @@ ordered_json plan_mesh(const PlanRequest& req, bool* found, std::vector<std::str
     load.couple_O.setZero();
   }
 
+  // The CGAL and FCL trees are independent: build them on two threads.
   t = Clock::now();
-  const Surface surface(mesh);
-  const Reachability reach(mesh, hand);
+  std::unique_ptr<Reachability> reach_ptr;
+  std::exception_ptr reach_error;
+  std::thread builder([&] {
+    try {
+      reach_ptr = std::make_unique<Reachability>(mesh, hand);
+    } catch (...) {
+      reach_error = std::current_exception();
+    }
+  });
+  std::unique_ptr<Surface> surface_ptr;
+  try {
+    surface_ptr = std::make_unique<Surface>(mesh);
+  } catch (...) {
+    builder.join();
+    throw;
+  }
+  builder.join();
+  if (reach_error) std::rethrow_exception(reach_error);
+  const Surface& surface = *surface_ptr;
+  const Reachability& reach = *reach_ptr;
   const double t_surface = seconds_since(t);
 
   PlanOptions options = req.plan;

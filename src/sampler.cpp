@@ -100,6 +100,22 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
     return surface.cast_ray(a + diagonal * d, -d);
   };
 
+  // The symmetric strategy's cross-sections: a fixed ladder of levels along the
+  // axis, sliced once each, keeping those whose section encloses the axis.
+  constexpr int kLevels = 16;
+  std::vector<double> levels;
+  if (std::find(active.begin(), active.end(), Strategy::kSymmetric) != active.end()) {
+    for (int l = 0; l < kLevels; ++l) {
+      const double t = along_lo + (along_hi - along_lo) * (0.2 + 0.6 * (l + 0.5) / kLevels);
+      const Vector3d a = a0 + t * u;
+      bool encloses = false;
+      for (const auto& loop : surface.slice(u, u.dot(a)))
+        if (loop.size() >= 3 && inside_polyline(loop, e1, e2, a)) encloses = true;
+      if (encloses) levels.push_back(t);
+      else ++stats->slice_missed;
+    }
+  }
+
   const int per = options.candidates / static_cast<int>(active.size());
   int extra = options.candidates - per * static_cast<int>(active.size());
   for (Strategy strategy : active) {
@@ -121,9 +137,12 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
       attempts = quota;
     } else {
       const int max_attempts = 20 * quota + 100;
-      while (made < quota && attempts < max_attempts) {
+      const bool symmetric = strategy == Strategy::kSymmetric;
+      while (made < quota && attempts < max_attempts && !(symmetric && levels.empty())) {
         ++attempts;
-        const double t = along_lo + (along_hi - along_lo) * (0.2 + 0.6 * uniform01(rng));
+        const double t =
+            symmetric ? levels[std::min(levels.size() - 1, static_cast<size_t>(uniform01(rng) * levels.size()))]
+                      : along_lo + (along_hi - along_lo) * (0.2 + 0.6 * uniform01(rng));
         const Vector3d a = a0 + t * u;
         CandidateSet set;
         set.strategy = strategy;
@@ -147,15 +166,6 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
           set.points[0] = *p;
           set.points[1] = *q;
         } else {
-          // A cross-section through a that encloses the axis.
-          const auto loops = surface.slice(u, u.dot(a));
-          bool encloses = false;
-          for (const auto& loop : loops)
-            if (loop.size() >= 3 && inside_polyline(loop, e1, e2, a)) encloses = true;
-          if (!encloses) {
-            ++stats->slice_missed;
-            continue;
-          }
           const double theta0 = 2.0 * M_PI * uniform01(rng);
           for (int i = 0; i < n && ok; ++i) {
             const double th = theta0 + 2.0 * M_PI * i / n;

@@ -120,7 +120,9 @@ TEST(Planner, TwoFingersUseLinesThatCarryTheLoad) {
 // paper's forces (NOTES.md: equilibrating 13.33 N in-plane, 3.33 N along z;
 // interaction 54.97 N; tan(phi) = mu = 0.25).
 TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
-  World w(testing::make_prism(6, 0.025, 0.01), hand_preset("three-finger"));
+  // NOTES.md: the contacts sit 25 mm from the centre at the flats' centres, so the
+  // flats are 25 mm out (the apothem) and the corners 25 / cos(30 deg) mm.
+  World w(testing::make_prism(6, 0.025 / std::cos(M_PI / 6), 0.01), hand_preset("three-finger"));
   Wrench twist;
   twist.force_O = Vector3d(0, 0, 10);
   twist.p_OP = Vector3d::Zero();
@@ -128,6 +130,10 @@ TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
   PlanOptions o = options(3, 900, 2);
   o.sampler.mu = 0.25;
   o.safety_factor = 1.0;  // the paper's own numbers
+  // The paper's heuristic alone: concurrent normals and a grip centred on the axis.
+  // (The default weights also reward friction margin, and on a hexagon they
+  // prefer contacts off the flats' centres whose tilted normals resist the twist.)
+  o.weights = HeuristicWeights{1.0, 1.0, 0.0, 0.0, 0.0};
   const PlanResult r = plan_grasps(*w.surface, *w.reach, twist, Vector3d::Zero(), o);
   ASSERT_FALSE(r.grasps.empty());
   const PlannedGrasp& best = r.grasps[0];
@@ -136,8 +142,9 @@ TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
   EXPECT_LT(best.terms.axis_offset, 0.01) << best.terms;
   for (int i = 0; i < 3; ++i) {
     const Vector3d& p = best.fingers[i].p_OC;
-    // On a flat: the apothem is 25 mm * cos(30 deg) = 21.65 mm.
-    EXPECT_NEAR(p.head<2>().dot(best.fingers[i].normal_O.head<2>()), 0.025 * std::cos(M_PI / 6), 1e-9);
+    // On a flat, 25 mm out, near its centre.
+    EXPECT_NEAR(p.head<2>().dot(best.fingers[i].normal_O.head<2>()), 0.025, 1e-9);
+    EXPECT_NEAR(p.head<2>().norm(), 0.025, 2e-4);
     const ContactForces& c = best.forces.contacts[i];
     EXPECT_NEAR(c.equilibrating_force_O.head<2>().norm(), 13.333, 0.4);
     EXPECT_NEAR(c.equilibrating_force_O.z(), 3.333, 0.05);

@@ -42,6 +42,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 /// @throws std::invalid_argument "path: cannot read: <reason>".
 std::string read_text_file(const std::string& path);
 
+/// Indented JSON with arrays of numbers (vectors, quaternions, 3x3 matrices) on one
+/// line each, and a final newline.
+std::string dump_pretty(const nlohmann::ordered_json& j);
+
 /// A 3-vector as a JSON array; NaN and infinities become null.
 nlohmann::ordered_json vec_json(const Eigen::Vector3d& v);
 /// A number, or null when it is not finite (-0 is written as 0).

@@ -21,7 +21,9 @@ enum class Strategy {
   kAntipodal,  ///< n = 2: a line through the wrench axis, its two outermost surface points,
                ///< kept when each lies in the other's friction cone
   kSymmetric,  ///< n contacts at evenly spaced angles about the wrench axis on a
-               ///< cross-section perpendicular to it near the centre of mass
+               ///< cross-section perpendicular to it near the centre of mass (one of
+               ///< 16 levels over the middle 60 % of the object's extent along the axis
+               ///< whose slice encloses the axis)
 };
 const char* to_string(Strategy s);
 
@@ -46,7 +48,7 @@ struct SamplerStats {
   std::array<int, 3> attempts{};  ///< per Strategy
   int antipodal_outside_cone{0};
   int ray_missed{0};
-  int slice_missed{0};  ///< the cross-section did not enclose the axis
+  int slice_missed{0};  ///< levels whose cross-section does not enclose the axis
 };
 
 /// Makes the candidates in a fixed order (strategy by strategy). The axis used is

@@ -38,7 +38,7 @@ struct SolveArgs {
 
 // Writes the document to the file (atomically) or to stdout.
 void emit(const nlohmann::ordered_json& doc, const std::string& output) {
-  const std::string text = doc.dump(2) + "\n";
+  const std::string text = grasp::dump_pretty(doc);
   if (output.empty() || output == "-") {
     std::cout << text << std::flush;
     if (!std::cout) throw grasp::OutputError("standard output: write failed");
