@@ -44,7 +44,8 @@ add_library(grasp_core
   src/sampler.cpp
   src/heuristic.cpp
   src/planner.cpp
-  src/pipeline.cpp)
+  src/pipeline.cpp
+  src/batch.cpp)
 target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(grasp_core PRIVATE ${GLPK_INCLUDE_DIR})
 # Heavy libraries stay private: their headers appear in one .cpp each.
@@ -80,6 +81,8 @@ if(GRASP_BUILD_TESTS)
   gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
   # End-to-end tests of the executable: exit codes, messages, atomic output.
   add_test(NAME cli_solve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_solve_test.sh
+           $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_batch_test.sh
            $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_plan_test.sh
            $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,8 +2,17 @@
 //   0 success (solve: feasible), 1 no answer (solve: infeasible; JSON still printed),
 //   2 invalid input or usage (message on stderr, nothing on stdout),
 //   3 output could not be written, 4 internal error.
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <thread>
+
+#include <unistd.h>
 #include <sstream>
 #include <map>
 #include <stdexcept>
@@ -13,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp/atomic_file.hpp"
+#include "grasp/batch.hpp"
 #include "grasp/force_distribution.hpp"
 #include "grasp/json_io.hpp"
 #include "grasp/optimal.hpp"
@@ -185,7 +195,8 @@ std::vector<grasp::Strategy> parse_strategies(const std::string& text) {
   return out;
 }
 
-int run_plan(PlanArgs& args) {
+// Turns the parsed plan options into a request (everything but the mesh path).
+void build_request(PlanArgs& args) {
   grasp::PlanRequest& req = args.request;
   req.gravity_O = parse_triple(args.gravity, "--gravity");
   if (!args.com.empty()) req.com_O = parse_triple(args.com, "--com");
@@ -210,6 +221,11 @@ int run_plan(PlanArgs& args) {
       {"lp", grasp::Interaction::kLp},
       {"centroid", grasp::Interaction::kCentroid}};
   req.plan.solve.interaction = kInteractions.at(args.interaction);
+}
+
+int run_plan(PlanArgs& args) {
+  build_request(args);
+  const grasp::PlanRequest& req = args.request;
   bool found = false;
   std::vector<std::string> warnings;
   const nlohmann::ordered_json out = grasp::plan_mesh(req, &found, &warnings);
@@ -269,6 +285,108 @@ void add_plan_options(CLI::App* cmd, PlanArgs* a) {
       ->default_str("paper");
 }
 
+std::atomic<int> g_signal{0};
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int signo) {
+  g_signal = signo;
+  g_stop = true;
+}
+
+struct BatchArgs {
+  std::vector<std::string> inputs;
+  std::string list;
+  std::string output;
+  std::string shard;
+  std::string progress{"auto"};
+  std::string summary;
+  std::string csv;
+  int threads{-1};
+  bool resume{false};
+  bool overwrite{false};
+};
+
+int run_batch(BatchArgs& b, PlanArgs& p) {
+  build_request(p);
+  std::vector<std::string> inputs = b.inputs;
+  if (!b.list.empty())
+    for (const std::string& line : grasp::read_list_file(b.list)) inputs.push_back(line);
+  if (inputs.empty()) throw std::invalid_argument("batch: give mesh files or folders, or --list FILE");
+  const std::vector<std::string> all = grasp::collect_meshes(inputs);
+
+  // The shard: --shard, else a Slurm job array's, else everything.
+  grasp::Shard shard;
+  const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (!b.shard.empty()) {
+    shard = grasp::parse_shard(b.shard);
+  } else if (task && count) {
+    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+    shard = grasp::parse_shard(std::to_string(std::atoi(task) - (min ? std::atoi(min) : 0)) + "/" + count);
+  }
+  std::vector<std::string> meshes;
+  for (const std::string& m : all)
+    if (grasp::in_shard(m, shard)) meshes.push_back(m);
+
+  std::error_code ec;
+  if (!b.resume && !b.overwrite && std::filesystem::exists(b.output, ec))
+    throw std::invalid_argument(b.output + ": exists; use --resume to complete it or --overwrite to start again");
+
+  grasp::BatchOptions options;
+  options.plan = p.request;
+  options.output = b.output;
+  options.resume = b.resume;
+  if (b.threads > 0) {
+    options.threads = b.threads;
+  } else {
+    // All cores, or what a scheduler allotted (Slurm: SLURM_CPUS_PER_TASK, else 1).
+    const char* cpus = std::getenv("SLURM_CPUS_PER_TASK");
+    options.threads = std::getenv("SLURM_JOB_ID")
+                          ? (cpus ? std::max(1, std::atoi(cpus)) : 1)
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+
+  std::string mode = b.progress;
+  if (mode == "auto") mode = isatty(STDERR_FILENO) ? "bar" : "none";
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto progress = [&](const grasp::BatchEvent& ev, const grasp::BatchSummary& s) {
+    const int done = s.ok + s.failed;
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const int fresh = done - s.resumed;
+    const double rate = secs > 0 ? fresh / secs : 0.0;
+    const double eta = rate > 0 ? (s.objects - done) / rate : 0.0;
+    if (mode == "bar") {
+      const int width = 30, filled = s.objects ? width * done / s.objects : width;
+      std::fprintf(stderr, "\r[%s%s] %d/%d objects  %.2f/s  ETA %.0f s  %d failed ",
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
+                   s.objects, rate, eta, s.failed);
+      std::fflush(stderr);
+    } else if (mode == "jsonl") {
+      nlohmann::ordered_json j{{"done", done}, {"objects", s.objects}, {"mesh", ev.mesh},
+                               {"ok", ev.ok}, {"elapsed_s", ev.elapsed_s}, {"failed", s.failed},
+                               {"rate_per_s", rate}, {"eta_s", eta}};
+      std::cerr << j.dump() << std::endl;
+    }
+  };
+  const grasp::BatchSummary s = grasp::run_batch(meshes, options, g_stop, progress);
+  if (mode == "bar") std::cerr << "\n";
+  std::cerr << "grasp batch: " << s.objects << " objects (" << s.resumed << " resumed), " << s.ok
+            << " ok, " << s.failed << " failed, " << s.grasps << " grasps, " << s.seconds << " s";
+  if (shard.count > 1) std::cerr << ", shard " << shard.index << "/" << shard.count;
+  std::cerr << (s.interrupted ? ", INTERRUPTED (rerun with --resume)" : "") << "\n";
+  for (const auto& [cause, n] : s.failures_by_cause) std::cerr << "  failed: " << n << " x " << cause << "\n";
+  if (!b.summary.empty()) grasp::write_file_atomically(b.summary, grasp::dump_pretty(grasp::summary_json(s)));
+  if (!b.csv.empty())
+    grasp::write_file_atomically(b.csv, grasp::records_csv(grasp::read_complete_records(b.output, false)));
+  if (s.interrupted) return 128 + (g_signal ? g_signal.load() : SIGINT);
+  return s.failed == 0 ? kExitOk : kExitNoAnswer;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -310,6 +428,28 @@ int main(int argc, char** argv) {
                    "Write the JSON here (atomically) instead of standard output");
   add_plan_options(plan, &plan_args);
 
+  PlanArgs batch_plan_args;
+  BatchArgs batch_args;
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Plan every mesh of a dataset into JSON Lines, with threads, shards and resume");
+  batch->add_option("inputs", batch_args.inputs, "Mesh files and folders (searched recursively)");
+  batch->add_option("--list", batch_args.list, "File with one mesh path a line (- for stdin)");
+  batch->add_option("-o,--output", batch_args.output, "The JSON Lines output")->required();
+  batch->add_option("--shard", batch_args.shard,
+                    "I/N: this run's share (default: Slurm array variables, else all)");
+  batch->add_flag("--resume", batch_args.resume, "Keep complete records in the output; do the rest");
+  batch->add_flag("--overwrite", batch_args.overwrite, "Start the output again if it exists");
+  batch->add_option("--progress", batch_args.progress, "none, bar or jsonl (default: bar on a terminal)")
+      ->check(CLI::IsMember({"auto", "none", "bar", "jsonl"}));
+  batch->add_option("--summary", batch_args.summary, "Write the summary as JSON here");
+  batch->add_option("--csv", batch_args.csv, "Write one CSV row per object here");
+  add_plan_options(batch, &batch_plan_args);
+  // Each object is planned on one thread; --threads above is the object count.
+  batch->remove_option(batch->get_option("--threads"));
+  batch->add_option("--threads", batch_args.threads,
+                    "Objects planned at once (default: all cores; 1 or SLURM_CPUS_PER_TASK under Slurm)")
+      ->check(CLI::Range(1, 1024));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -326,6 +466,7 @@ int main(int argc, char** argv) {
   try {
     if (*solve) return run_solve(solve_args);
     if (*plan) return run_plan(plan_args);
+    if (*batch) return run_batch(batch_args, batch_plan_args);
   } catch (const std::invalid_argument& e) {
     std::cerr << "grasp: error: " << e.what() << "\n";
     return kExitInvalid;
