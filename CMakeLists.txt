@@ -29,6 +29,12 @@ if(GRASP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# CGAL's usage requirements include -frounding-math, which stops g++ from
+# vectorising; keep them to the one file that includes CGAL.
+add_library(grasp_surface OBJECT src/surface.cpp)
+target_include_directories(grasp_surface PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(grasp_surface PRIVATE Eigen3::Eigen CGAL::CGAL)
+
 # The core library: all logic lives here; the executable is a thin CLI.
 add_library(grasp_core
   src/wrench.cpp
@@ -38,7 +44,7 @@ add_library(grasp_core
   src/json_io.cpp
   src/atomic_file.cpp
   src/mesh_io.cpp
-  src/surface.cpp
+  $<TARGET_OBJECTS:grasp_surface>
   src/hand.cpp
   src/reachability.cpp
   src/sampler.cpp
@@ -51,7 +57,7 @@ target_include_directories(grasp_core PRIVATE ${GLPK_INCLUDE_DIR})
 # Heavy libraries stay private: their headers appear in one .cpp each.
 target_link_libraries(grasp_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE ${GLPK_LIBRARY} assimp::assimp fcl CGAL::CGAL OpenSSL::Crypto)
+  PRIVATE ${GLPK_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr)
 # sqrt without errno lets g++ vectorize the batched solver's loops.
 set_source_files_properties(src/force_distribution.cpp src/force_distribution_batch.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

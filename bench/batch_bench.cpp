@@ -1,0 +1,36 @@
+// Speed of the batched solver: ns per grasp for a batch of 4096 random grasps.
+//   build/grasp_bench --benchmark_filter=BM_KumarWaldronBatch
+// (linked into grasp_bench together with solve_bench.cpp, which has BENCHMARK_MAIN).
+#include <benchmark/benchmark.h>
+
+#include "bench_util.hpp"
+#include "grasp/force_distribution_batch.hpp"
+
+namespace grasp::bench {
+namespace {
+
+constexpr int kBatchCount = 4096;
+
+void BM_KumarWaldronBatch(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::vector<Problem> pool = random_problems(n, kBatchCount);
+  GraspBatch batch;
+  batch.resize(n, pool.size());
+  for (std::size_t g = 0; g < pool.size(); ++g) batch.set(g, pool[g].contacts.data(), pool[g].load);
+  GraspBatchResult result;
+  solve_batch(batch, &result);  // size the result outside the timed loop
+  for (auto _ : state) {
+    solve_batch(batch, &result);
+    benchmark::DoNotOptimize(result.Fx.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(batch.count));
+  state.counters["fallbacks"] = static_cast<double>(result.fallback_count);
+  state.counters["time_per_grasp"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(batch.count),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_KumarWaldronBatch)->DenseRange(2, 8);
+
+}  // namespace
+}  // namespace grasp::bench

@@ -30,8 +30,10 @@ using VecB = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>;
 
 // Minimum-norm solution of A x = b through a complete orthogonal decomposition.
 VecX min_norm_solve(const MatX& A, const VecB& b) {
-  Eigen::CompleteOrthogonalDecomposition<MatX> cod(A);
+  // The threshold must be set before the decomposition is computed.
+  Eigen::CompleteOrthogonalDecomposition<MatX> cod(A.rows(), A.cols());
   cod.setThreshold(1e-12);
+  cod.compute(A);
   return cod.solve(b);
 }
 

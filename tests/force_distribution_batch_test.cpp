@@ -15,20 +15,21 @@
 
 #include "grasp/force_distribution.hpp"
 
-// Counts heap allocations, to check that a sized solve_batch allocates nothing.
+// Counts heap allocations (every test in this executable goes through these), to check
+// that a sized solve_batch allocates nothing.
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
-void* operator new(std::size_t size) {
+__attribute__((noinline)) void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete[](void* p) noexcept { ::operator delete(p); }
+void operator delete(void* p, std::size_t) noexcept { ::operator delete(p); }
+void operator delete[](void* p, std::size_t) noexcept { ::operator delete(p); }
 
 namespace grasp {
 namespace {
@@ -183,7 +184,7 @@ Compare compare_with_one_grasp(const GraspBatch& batch, Interaction interaction,
     const double force_abs = 1e-12 * W;
     const double scale_abs = dmax > 0 ? force_abs / dmax : 0.0;
     cmp.check(r.feasible[g] == (d.feasible ? 1 : 0), "feasible", g, -1, r.feasible[g],
-              d.feasible, 0);
+              d.feasible ? 1.0 : 0.0, 0);
     cmp.check(r.reason[g] == static_cast<std::uint8_t>(d.reason), "reason", g, -1, r.reason[g],
               static_cast<double>(d.reason), 0);
     cmp.value("scale", g, -1, r.scale[g], d.scale, scale_abs);
@@ -206,9 +207,13 @@ GraspBatch make_batch(int n, std::size_t random_count, std::size_t degenerate_co
   GraspBatch batch;
   batch.resize(n, random_count + degenerate_count);
   for (std::size_t g = 0; g < batch.count; ++g) {
-    const Grasp p = g < random_count
-                        ? random_grasp(rng, n)
-                        : degenerate_grasp(rng, n, static_cast<int>(g - random_count));
+    Grasp p = g < random_count ? random_grasp(rng, n)
+                               : degenerate_grasp(rng, n, static_cast<int>(g - random_count));
+    if (n == 2 && g < random_count && g % 2 == 1) {
+      // Half the two-contact grasps carry a load through their line: feasible.
+      p.load.p_OP = 0.5 * (p.contacts[0].p_OC + p.contacts[1].p_OC);
+      p.load.couple_O.setZero();
+    }
     batch.set(g, p.contacts.data(), p.load);
   }
   return batch;
@@ -225,7 +230,9 @@ TEST_P(EveryN, MatchesTheOneGraspPathOnRandomAndDegenerateGrasps) {
                                   << " values disagree; first: " << cmp.first;
   std::printf("[          ] n = %d: %zu grasps, %zu re-solved by the one-grasp path\n", n,
               batch.count, fallbacks);
-  if (n >= 3) EXPECT_LT(fallbacks, 900 + 40u);  // the degenerate ones, and few others
+  if (n >= 3) {
+    EXPECT_LT(fallbacks, 900u);  // some of the degenerate ones, hardly any random one
+  }
 }
 
 TEST_P(EveryN, MatchesThePaperInteractionUpToFourContacts) {
