@@ -4,7 +4,7 @@
 Every mesh is closed and outward-oriented (triangles counter-clockwise seen from
 outside), in METRES, in the object frame O:
 
-  nut       hexagonal prism, circumradius 25 mm (flats at 21.65 mm), height 10 mm,
+  hex_nut   hexagonal prism, flats 25 mm from the axis (the paper's example a), height 10 mm,
             a round hole of radius 8 mm (a 24-gon) along z; z in [-5, 5] mm
   cylinder  radius 30 mm, height 100 mm, 48 segments, axis z; z in [-50, 50] mm
   box       60 x 40 x 100 mm, centred on the origin
@@ -538,6 +538,15 @@ def threemf_bytes(mesh, unit="meter"):
     return buf.getvalue()
 
 
+def corrupt_3mf(data):
+    """The package with one byte of the model's compressed data flipped (a CRC error)."""
+    info = zipfile.ZipFile(io.BytesIO(data)).getinfo("3D/3dmodel.model")
+    at = info.header_offset + 30 + len(info.filename.encode()) + len(info.extra)
+    out = bytearray(data)
+    out[at + info.compress_size // 3] ^= 0x55
+    return bytes(out)
+
+
 def write(path, data, limit=MAX_COMMITTED_BYTES):
     if limit is not None and len(data) > limit:
         raise AssertionError(f"{path}: {len(data)} bytes, over the {limit}-byte limit")
@@ -559,8 +568,11 @@ def scaled(mesh, s, name=None):
 
 def write_meshes(out_dir):
     meshes = {
-        "nut": (hex_nut(25 * MM, 10 * MM, 8 * MM, 24),
-                "hex nut: circumradius 25 mm (flats 21.65 mm), height 10 mm, hole r 8 mm (24-gon)"),
+        # The paper's example (a): the contacts sit 25 mm from the axis at the centres
+        # of the flats, so the flats are 25 mm out and the corners 25 / cos(30 deg).
+        "hex_nut": (hex_nut(25 * MM / math.cos(math.pi / 6), 10 * MM, 8 * MM, 24, name="hex_nut"),
+                    "hex nut: flats 25 mm from the axis (corners 28.87 mm), height 10 mm, "
+                    "hole r 8 mm (24-gon)"),
         "cylinder": (cylinder(30 * MM, 100 * MM, 48), "cylinder: r 30 mm, h 100 mm, 48 segments"),
         "box": (box(60 * MM, 40 * MM, 100 * MM), "box: 60 x 40 x 100 mm, centred"),
         "sphere": (icosphere(40 * MM, 3), "icosphere: r 40 mm, 3 subdivisions"),
@@ -663,6 +675,7 @@ def write_fixtures(fix_dir):
     files["random.bin"] = noise
     full = stl_binary_bytes(b, "a box, truncated after 5 of its 12 facets")
     files["truncated.stl"] = full[:84 + 5 * 50 + 17]
+    files["truncated_ascii.stl"] = stl_ascii_bytes(b)[:700]
     files["garbage_ascii.stl"] = (
         b"solid broken\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n"
         b"      vertex one two three\n      vertex 0 1\n    endloop\n  endfacet\n"
@@ -670,6 +683,11 @@ def write_fixtures(fix_dir):
     files["truncated.ply"] = ply_bytes(b, "a box, cut off in its faces")[:-60]
     files["truncated_binary.ply"] = ply_binary_bytes(b)[:-30]  # assimp 5.2 crashes on it
     files["truncated.off"] = off_bytes(b, "a box, cut off in its faces")[:-30]
+    files["truncated.3mf"] = threemf_bytes(b)[:-100]
+    files["corrupt.3mf"] = corrupt_3mf(threemf_bytes(b))  # assimp 5.2 aborts on it
+    files["truncated_header.ply"] = ply_bytes(b, "a box")[:60]  # assimp 5.2 loops forever
+    files["bad_index_list.dae"] = dae_bytes(b, "a stray character in the <p> list").replace(
+        b"<p>0 2 3 0 3 1", b"<p>0 2 3 0 3{1")  # assimp 5.2 loops forever
     files["truncated.glb"] = glb_bytes(*gltf_document([b], [{"mesh": 0}], [0]))[:-40]
     files["unknown.xyzzy"] = b"this is a text file, not a mesh in any format\n"
     files["not_a_mesh.txt"] = b"Hello. This is plain text and no mesh format at all.\n"

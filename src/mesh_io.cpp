@@ -1,5 +1,6 @@
 // Loading meshes with assimp, and writing OBJ / binary STL. The only file that
-// includes assimp headers (and zlib's, for the unit of a 3MF file).
+// includes assimp headers (and zlib's, to check 3MF packages: zlib comes with
+// assimp::assimp, whose Debian package links it).
 
 #include "grasp/mesh.hpp"
 
@@ -112,9 +113,9 @@ struct LogCapture {
 // assimp's messages that say nothing a user of a grasp planner needs.
 bool is_noise(const std::string& m) {
   static const char* const kNoise[] = {
-      "Ignored file of unknown type",         // 3MF: package parts it does not use
-      "Ignored file of unsupported type",     // 3MF
-      "No material specified for subgroup",   // COLLADA
+      "Ignored file of unknown type",        // 3MF: package parts it does not use
+      "Ignored file of unsupported type",    // 3MF
+      "No material specified for subgroup",  // COLLADA
   };
   for (const char* n : kNoise)
     if (m.find(n) != std::string::npos) return true;
@@ -172,6 +173,25 @@ std::string read_head(const std::string& path, std::size_t n) {
   return s;
 }
 
+/// A hint for a file that is not what its extension says: binary data in a text
+/// format, or an HTML page (a failed download) or other XML.
+std::string content_hint(const std::string& path, const std::string& ext) {
+  const std::string head = read_head(path, 4096);
+  const std::string dot_ext = ext.empty() ? std::string("mesh") : "." + ext;
+  const bool text_format =
+      ext == "obj" || ext == "off" || ext == "dae" || ext == "gltf";
+  if (text_format && head.find('\0') != std::string::npos)
+    return "; it holds binary data, so it is probably not a " + dot_ext + " file";
+  std::size_t i = 0;
+  while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  const std::string start = lower(head.substr(i, 200));
+  if (start.rfind("<!doctype html", 0) == 0 || start.rfind("<html", 0) == 0)
+    return "; it is an HTML page (a failed download?), not a " + dot_ext + " file";
+  if (ext != "dae" && ext != "xml" && ext != "x3d" && start.rfind("<", 0) == 0)
+    return "; it starts like XML or HTML, not a " + dot_ext + " file";
+  return "";
+}
+
 std::uintmax_t check_file(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -187,8 +207,9 @@ std::uintmax_t check_file(const std::string& path) {
     refuse(path, "no such file" + where + "; check the path");
   }
   if (fs::is_directory(st))
-    refuse(path, "is a directory, not a mesh file; give the path of a file in it (e.g. an "
-                 ".obj or .stl)");
+    refuse(path,
+           "is a directory, not a mesh file; give the path of a file in it (e.g. an "
+           ".obj or .stl)");
   if (!fs::is_regular_file(st))
     refuse(path, "is not a regular file (a device, socket or pipe); give a mesh file");
   {
@@ -216,7 +237,8 @@ std::uintmax_t check_file(const std::string& path) {
 /// Buffered sequential reading of a whole file.
 class Reader {
  public:
-  Reader(const std::string& path, std::uint64_t start) : in_(path, std::ios::binary), buf_(1 << 20) {
+  Reader(const std::string& path, std::uint64_t start)
+      : in_(path, std::ios::binary), buf_(1 << 20) {
     in_.seekg(static_cast<std::streamoff>(start));
   }
   /// The next byte, or -1 at the end.
@@ -291,14 +313,28 @@ bool parse_u64(const std::string& s, std::uint64_t* out) {
 /// faces on truncated ASCII data, so walk the body as the header declares it.
 void check_ply(const std::string& path) {
   const std::string head = read_head(path, 1 << 16);
-  const std::size_t eh = head.find("end_header");
-  if (head.compare(0, 3, "ply") != 0 || eh == std::string::npos) return;  // assimp decides
-  std::size_t body = head.find('\n', eh);
-  if (body == std::string::npos) refuse(path, "truncated PLY: the file ends after its header");
+  if (lower(head.substr(0, 3)) != "ply") return;  // assimp refuses it (magic number)
+  auto bad_header = [&](const std::string& what) {
+    refuse(path, "malformed PLY header: " + what + "; re-export or re-download the file");
+  };
+  // assimp 5.2 loops forever on a header without end_header: find it here.
+  std::size_t eh = std::string::npos;
+  for (std::size_t p = head.find("end_header"); p != std::string::npos;
+       p = head.find("end_header", p + 1))
+    if (p > 0 && head[p - 1] == '\n') {
+      eh = p;
+      break;
+    }
+  if (eh == std::string::npos) bad_header("no end_header line in its first 64 kB (truncated?)");
+  std::size_t body = eh + 10;
+  while (body < head.size() && (head[body] == ' ' || head[body] == '\t' || head[body] == '\r'))
+    ++body;
+  if (body >= head.size()) refuse(path, "truncated PLY: the file ends after its header");
+  if (head[body] != '\n') bad_header("end_header is not alone on its line");
   ++body;
   struct Property {
-    int size{0};        // scalar size, or the list's count size
-    int item_size{0};   // list item size; 0 for a scalar
+    int size{0};       // scalar size, or the list's count size
+    int item_size{0};  // list item size; 0 for a scalar
     bool count_signed{false};
   };
   struct Element {
@@ -307,7 +343,7 @@ void check_ply(const std::string& path) {
     std::vector<Property> props;
   };
   auto type_size = [](const std::string& t, bool* is_signed) -> int {
-    *is_signed = !(t[0] == 'u');
+    *is_signed = !(!t.empty() && t[0] == 'u');
     if (t == "char" || t == "int8" || t == "uchar" || t == "uint8") return 1;
     if (t == "short" || t == "int16" || t == "ushort" || t == "uint16") return 2;
     if (t == "int" || t == "int32" || t == "uint" || t == "uint32") return 4;
@@ -318,20 +354,21 @@ void check_ply(const std::string& path) {
   std::istringstream hs(head.substr(0, eh));
   std::string ln, format;
   std::vector<Element> elements;
+  std::getline(hs, ln);  // "ply"
   while (std::getline(hs, ln)) {
     std::istringstream ls(ln);
     std::string kw;
-    ls >> kw;
+    if (!(ls >> kw) || kw == "comment" || kw == "obj_info") continue;
     if (kw == "format") {
       ls >> format;
     } else if (kw == "element") {
       Element e;
       std::string n;
       ls >> e.name >> n;
-      if (!parse_u64(n, &e.count)) return;
+      if (!parse_u64(n, &e.count)) bad_header("the element line '" + trim(ln) + "' has no count");
       elements.push_back(e);
     } else if (kw == "property") {
-      if (elements.empty()) return;
+      if (elements.empty()) bad_header("a property before any element");
       std::string t;
       ls >> t;
       Property p;
@@ -340,25 +377,36 @@ void check_ply(const std::string& path) {
         std::string ct, it;
         ls >> ct >> it;
         p.size = type_size(ct, &p.count_signed);
-        int is = type_size(it, &sgn);
-        if (p.size <= 0 || is == 0) return;  // a float count: leave it to assimp
+        const int is = type_size(it, &sgn);
+        if (p.size <= 0 || is == 0) bad_header("the list property '" + trim(ln) + "'");
         p.item_size = std::abs(is);
       } else {
         p.size = std::abs(type_size(t, &sgn));
-        if (p.size == 0) return;
+        if (p.size == 0) bad_header("the property '" + trim(ln) + "' has an unknown type");
       }
       elements.back().props.push_back(p);
+    } else {
+      bad_header("the line '" + trim(ln).substr(0, 60) + "'");
     }
   }
   const bool ascii = format == "ascii";
   const bool big = format == "binary_big_endian";
-  if (!ascii && !big && format != "binary_little_endian") return;
+  if (!ascii && !big && format != "binary_little_endian")
+    bad_header("the format '" + format + "' (ascii, binary_little_endian or binary_big_endian)");
   Reader r(path, body);
   std::string tok;
   auto truncated = [&](const Element& e, std::uint64_t i) {
     refuse(path, "truncated or malformed PLY: the header declares " + count_str(e.count) + " '" +
                      e.name + "' elements, the data ends in number " + count_str(i + 1) +
                      "; re-export or re-download the file");
+  };
+  auto number = [&](const Element& e, std::uint64_t i) {
+    double d = 0;
+    const char* end = tok.data() + tok.size();
+    const auto res = std::from_chars(tok.data() + (tok[0] == '+' ? 1 : 0), end, d);
+    if (res.ec == std::errc::invalid_argument || res.ptr != end)
+      refuse(path, "malformed PLY: '" + tok.substr(0, 40) + "' in '" + e.name + "' number " +
+                       count_str(i + 1) + " is not a number; re-export the file");
   };
   for (const Element& e : elements) {
     bool all_scalar = true;
@@ -376,13 +424,18 @@ void check_ply(const std::string& path) {
       for (const Property& p : e.props) {
         if (ascii) {
           if (!r.token(&tok)) truncated(e, i);
-          if (p.item_size == 0) continue;
+          if (p.item_size == 0) {
+            number(e, i);
+            continue;
+          }
           std::uint64_t n = 0;
           if (!parse_u64(tok, &n))
             refuse(path, "malformed PLY: a list length in '" + e.name + "' number " +
-                             count_str(i + 1) + " is '" + tok + "', not a count");
-          for (std::uint64_t k = 0; k < n; ++k)
+                             count_str(i + 1) + " is '" + tok.substr(0, 40) + "', not a count");
+          for (std::uint64_t k = 0; k < n; ++k) {
             if (!r.token(&tok)) truncated(e, i);
+            number(e, i);
+          }
         } else if (p.item_size == 0) {
           if (!r.skip(static_cast<std::uint64_t>(p.size))) truncated(e, i);
         } else {
@@ -390,7 +443,8 @@ void check_ply(const std::string& path) {
           if (!r.read(b, static_cast<std::size_t>(p.size))) truncated(e, i);
           if (big) std::reverse(b, b + p.size);
           std::int64_t n = 0;
-          if (p.size == 1) n = p.count_signed ? static_cast<std::int8_t>(b[0]) : b[0];
+          if (p.size == 1)
+            n = p.count_signed ? static_cast<std::int8_t>(b[0]) : b[0];
           else if (p.size == 2) {
             const std::uint16_t u = static_cast<std::uint16_t>(b[0] | (b[1] << 8));
             n = p.count_signed ? static_cast<std::int16_t>(u) : u;
@@ -433,16 +487,19 @@ void check_off(const std::string& path) {
   const std::string nv_tok = tok;
   if (!parse_u64(nv_tok, &nv) || !next_token() || !parse_u64(tok, &nf) || !next_token() ||
       !parse_u64(tok, &ne))
-    refuse(path, "malformed OFF: expected the counts 'vertices faces edges' after 'OFF'; "
-                 "check the file's header");
+    refuse(path,
+           "malformed OFF: it does not start with 'OFF' and the counts 'vertices faces "
+           "edges'" +
+               content_hint(path, "off") + "; re-export or re-download the file");
   r.line(&line);  // the rest of the counts line
   std::uint64_t v = 0, f = 0;
   while (v < nv && r.line(&line)) {
     if (!trim(line).empty()) ++v;
   }
   if (v < nv)
-    refuse(path, "truncated OFF: the header declares " + count_str(nv) + " vertices, the file has " +
-                     count_str(v) + " vertex lines; re-export or re-download it");
+    refuse(path, "truncated OFF: the header declares " + count_str(nv) +
+                     " vertices, the file has " + count_str(v) +
+                     " vertex lines; re-export or re-download it");
   while (f < nf && r.line(&line)) {
     std::istringstream ls(line);
     std::string first;
@@ -472,22 +529,371 @@ void check_off(const std::string& path) {
                      count_str(f) + "; re-export or re-download it");
 }
 
-/// Binary STL: the facet count is in the header, so refuse a huge file before
-/// assimp reads it.
-void check_stl(const std::string& path, std::uintmax_t size, std::size_t max_triangles) {
-  if (size < 84) return;
+/// STL: binary when the size matches the facet count in the header (as assimp
+/// decides), so a huge file is refused before assimp reads it; otherwise ASCII,
+/// checked by check_ascii_stl. Returns a warning (empty if none).
+std::string check_stl(const std::string& path, std::uintmax_t size, std::size_t max_triangles);
+
+/// ASCII STL: assimp 5.2 accepts a file cut off inside a facet, and leaks memory
+/// when it gives up on garbage, so check the grammar first. Returns a warning
+/// (empty if none).
+std::string check_ascii_stl(const std::string& path) {
+  Reader r(path, 0);
+  std::string tok, rest;
+  std::uint64_t facets = 0;
+  auto bad = [&](const std::string& what) {
+    refuse(path, "malformed ASCII STL: " + what + " (after " + count_str(facets) +
+                     " complete facets); re-export or re-download the file");
+  };
+  auto next = [&](const char* expected) {
+    if (!r.token(&tok)) bad(std::string("it ends where '") + expected + "' should be (truncated?)");
+    if (lower(tok) != expected)
+      bad("'" + tok.substr(0, 40) + "' where '" + expected + "' should be");
+  };
+  auto number = [&](const char* what) {
+    if (!r.token(&tok)) bad(std::string("it ends inside a ") + what + " (truncated?)");
+    double d = 0;
+    const char* end = tok.data() + tok.size();
+    const auto res = std::from_chars(tok.data() + (tok[0] == '+' ? 1 : 0), end, d);
+    if (res.ec == std::errc::invalid_argument || res.ptr != end)
+      bad("'" + tok.substr(0, 40) + "' in a " + what + " is not a number");
+  };
+  bool ended = false;
+  while (r.token(&tok)) {
+    if (lower(tok) != "solid") bad("'" + tok.substr(0, 40) + "' where 'solid' should be");
+    r.line(&rest);  // the solid's name
+    ended = false;
+    while (!ended) {
+      if (!r.token(&tok))
+        return "the ASCII STL file has no 'endsolid' at its end; it may be "
+               "truncated after facet " +
+               count_str(facets);
+      const std::string kw = lower(tok);
+      if (kw == "endsolid") {
+        r.line(&rest);
+        ended = true;
+      } else if (kw == "facet") {
+        next("normal");
+        for (int k = 0; k < 3; ++k) number("facet normal");
+        next("outer");
+        next("loop");
+        int n = 0;
+        for (;;) {
+          if (!r.token(&tok)) bad("it ends inside a facet (truncated?)");
+          const std::string v = lower(tok);
+          if (v == "endloop") break;
+          if (v != "vertex")
+            bad("'" + tok.substr(0, 40) + "' where 'vertex' or 'endloop' should be");
+          for (int k = 0; k < 3; ++k) number("vertex");
+          ++n;
+        }
+        if (n != 3) bad("a facet with " + std::to_string(n) + " vertices, not 3");
+        next("endfacet");
+        ++facets;
+      } else {
+        bad("'" + tok.substr(0, 40) + "' where 'facet' or 'endsolid' should be");
+      }
+    }
+  }
+  return "";
+}
+
+std::string check_stl(const std::string& path, std::uintmax_t size, std::size_t max_triangles) {
   const std::string head = read_head(path, 84);
-  if (head.size() < 84) return;
-  const auto* b = reinterpret_cast<const unsigned char*>(head.data()) + 80;
-  const std::uint64_t n = std::uint64_t{b[0]} | (std::uint64_t{b[1]} << 8) |
-                          (std::uint64_t{b[2]} << 16) | (std::uint64_t{b[3]} << 24);
-  if (84 + 50 * n == size && n > max_triangles)
-    refuse(path, "has " + count_str(n) + " triangles, more than --max-triangles " +
-                     count_str(max_triangles) + "; simplify the mesh or raise --max-triangles");
+  if (head.size() == 84) {
+    const auto* b = reinterpret_cast<const unsigned char*>(head.data()) + 80;
+    const std::uint64_t n = std::uint64_t{b[0]} | (std::uint64_t{b[1]} << 8) |
+                            (std::uint64_t{b[2]} << 16) | (std::uint64_t{b[3]} << 24);
+    if (84 + 50 * n == size) {
+      if (n > max_triangles)
+        refuse(path, "has " + count_str(n) + " triangles, more than --max-triangles " +
+                         count_str(max_triangles) + "; simplify the mesh or raise --max-triangles");
+      return "";
+    }
+  }
+  std::size_t i = 0;
+  while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  if (lower(head.substr(i, 5)) != "solid") return "";  // neither: assimp refuses it
+  return check_ascii_stl(path);
+}
+
+/// GLB: the header's lengths must fit the file (assimp 5.2 allocates what a
+/// corrupt length says, up to 4 GB, before it fails).
+void check_glb(const std::string& path, std::uintmax_t size) {
+  const std::string h = read_head(path, 20);
+  if (h.size() < 12 || h.compare(0, 4, "glTF") != 0) return;  // assimp refuses it
+  auto u32 = [&](std::size_t o) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(h[o])) |
+           (static_cast<std::uint32_t>(static_cast<unsigned char>(h[o + 1])) << 8) |
+           (static_cast<std::uint32_t>(static_cast<unsigned char>(h[o + 2])) << 16) |
+           (static_cast<std::uint32_t>(static_cast<unsigned char>(h[o + 3])) << 24);
+  };
+  const std::uint32_t version = u32(4), length = u32(8);
+  if (version != 2) return;  // glTF 1 binary: left to assimp
+  if (length > size)
+    refuse(path, "truncated GLB: its header says " + count_str(length) + " bytes, the file has " +
+                     count_str(size) + "; re-export or re-download it");
+  if (h.size() < 20) refuse(path, "truncated GLB: no JSON chunk after the header");
+  const std::uint64_t json = u32(12);
+  if (20 + json > length)
+    refuse(path, "malformed GLB: its JSON chunk (" + count_str(json) +
+                     " bytes) runs past the file's length; re-export or re-download it");
 }
 
 /// COLLADA: the <unit meter="..."> of the file's <asset>, which assimp applies to
 /// the root node (this loader undoes it); 1 when absent.
+/// A zip archive (a 3MF package), read far enough to check it: assimp 5.2 (as
+/// Debian builds it, with assertions on) aborts the process on a corrupt or
+/// truncated package, so every entry is inflated and its CRC checked first.
+class Zip {
+ public:
+  struct Entry {
+    std::string name;
+    std::uint32_t method{0}, crc{0}, csize{0}, usize{0}, local{0};
+  };
+
+  Zip(const std::string& path, std::uintmax_t size) : path_(path), in_(path, std::ios::binary) {
+    // The end of central directory record, within the last 64 kB + 22 bytes.
+    const std::uint64_t tail_n = std::min<std::uint64_t>(size, 65557);
+    const std::string tail = read_at(size - tail_n, static_cast<std::size_t>(tail_n));
+    std::size_t eocd = std::string::npos;
+    for (std::size_t i = tail.size() >= 22 ? tail.size() - 21 : 0; i-- > 0;)
+      if (tail.compare(i, 4, "PK\x05\x06") == 0) {
+        eocd = i;
+        break;
+      }
+    if (eocd == std::string::npos)
+      bad("no zip directory at its end (truncated, or not a zip file)" + content_hint(path, "3mf"));
+    const std::uint32_t entries = u16(tail, eocd + 10), cd_size = u32(tail, eocd + 12),
+                        cd_off = u32(tail, eocd + 16);
+    if (entries == 0xFFFF || cd_off == 0xFFFFFFFFu) {
+      zip64_ = true;  // leave ZIP64 to assimp
+      return;
+    }
+    if (std::uint64_t{cd_off} + cd_size > size) bad("its zip directory points past the end");
+    const std::string cd = read_at(cd_off, cd_size);
+    std::size_t p = 0;
+    for (std::uint32_t i = 0; i < entries; ++i) {
+      if (p + 46 > cd.size() || cd.compare(p, 4, "PK\x01\x02") != 0)
+        bad("its zip directory is damaged");
+      Entry e;
+      e.method = u16(cd, p + 10);
+      e.crc = u32(cd, p + 16);
+      e.csize = u32(cd, p + 20);
+      e.usize = u32(cd, p + 24);
+      const std::uint32_t nlen = u16(cd, p + 28), xlen = u16(cd, p + 30), clen = u16(cd, p + 32);
+      e.local = u32(cd, p + 42);
+      if (p + 46 + nlen > cd.size()) bad("its zip directory is damaged");
+      e.name = cd.substr(p + 46, nlen);
+      entries_.push_back(e);
+      p += 46 + nlen + xlen + clen;
+    }
+  }
+  bool zip64() const { return zip64_; }
+  const std::vector<Entry>& entries() const { return entries_; }
+  const Entry* find(const std::string& name, bool exact = false) const {
+    const std::string l = lower(name);
+    for (const Entry& e : entries_)
+      if (exact ? e.name == name : lower(e.name) == l) return &e;
+    return nullptr;
+  }
+
+  /// The entry's bytes (up to `limit` of them; all, with the CRC checked, when
+  /// limit is 0). Refuses a damaged entry.
+  std::string extract(const Entry& e, std::size_t limit = 0) {
+    const std::string lh = read_at(e.local, 30);
+    if (lh.size() < 30 || lh.compare(0, 4, "PK\x03\x04") != 0)
+      bad("the zip entry '" + e.name + "' is damaged");
+    // The local header must agree with the directory (minizip, in assimp, reads
+    // the local one): the name, and the sizes and CRC unless a data descriptor
+    // follows the data (flag bit 3).
+    const std::uint32_t nlen = u16(lh, 26);
+    if (read_at(std::uint64_t{e.local} + 30, nlen) != e.name ||
+        (!(u16(lh, 6) & 8) &&
+         (u32(lh, 14) != e.crc || u32(lh, 18) != e.csize || u32(lh, 22) != e.usize)) ||
+        u16(lh, 8) != e.method)
+      bad("the zip entry '" + e.name + "' disagrees with the zip directory");
+    const std::uint64_t data = std::uint64_t{e.local} + 30 + nlen + u16(lh, 28);
+    const bool full = limit == 0;
+    std::string out;
+    std::uint32_t crc = static_cast<std::uint32_t>(crc32(0L, Z_NULL, 0));
+    std::uint64_t total = 0;
+    auto take = [&](const char* d, std::size_t n) {
+      crc = static_cast<std::uint32_t>(
+          crc32(crc, reinterpret_cast<const Bytef*>(d), static_cast<uInt>(n)));
+      total += n;
+      if (!full) out.append(d, std::min(n, limit - out.size()));
+    };
+    in_.clear();
+    in_.seekg(static_cast<std::streamoff>(data));
+    std::vector<char> ibuf(1 << 16), obuf(1 << 16);
+    std::uint64_t left = e.csize;
+    if (e.method == 0) {
+      while (left > 0 && (full || out.size() < limit)) {
+        const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, ibuf.size()));
+        in_.read(ibuf.data(), static_cast<std::streamsize>(n));
+        if (static_cast<std::size_t>(in_.gcount()) != n)
+          bad("the zip entry '" + e.name + "' is cut off");
+        take(ibuf.data(), n);
+        left -= n;
+      }
+    } else if (e.method == 8) {
+      z_stream zs{};
+      if (inflateInit2(&zs, -MAX_WBITS) != Z_OK) bad("cannot inflate '" + e.name + "'");
+      int rc = Z_OK;
+      while (rc != Z_STREAM_END && (full || out.size() < limit)) {
+        if (zs.avail_in == 0) {
+          if (left == 0) break;
+          const std::size_t n =
+              static_cast<std::size_t>(std::min<std::uint64_t>(left, ibuf.size()));
+          in_.read(ibuf.data(), static_cast<std::streamsize>(n));
+          if (static_cast<std::size_t>(in_.gcount()) != n) {
+            inflateEnd(&zs);
+            bad("the zip entry '" + e.name + "' is cut off");
+          }
+          left -= n;
+          zs.next_in = reinterpret_cast<Bytef*>(ibuf.data());
+          zs.avail_in = static_cast<uInt>(n);
+        }
+        zs.next_out = reinterpret_cast<Bytef*>(obuf.data());
+        zs.avail_out = static_cast<uInt>(obuf.size());
+        rc = inflate(&zs, Z_NO_FLUSH);
+        if (rc != Z_OK && rc != Z_STREAM_END) {
+          inflateEnd(&zs);
+          bad("the zip entry '" + e.name + "' does not inflate (corrupt data)");
+        }
+        take(obuf.data(), obuf.size() - zs.avail_out);
+      }
+      inflateEnd(&zs);
+      if (full && rc != Z_STREAM_END) bad("the zip entry '" + e.name + "' is cut off");
+    } else {
+      bad("the zip entry '" + e.name + "' uses compression method " + std::to_string(e.method) +
+          "; re-save the package with deflate");
+    }
+    if (full && (total != e.usize || crc != e.crc))
+      bad("the zip entry '" + e.name + "' fails its CRC check (corrupt data)");
+    return out;
+  }
+
+ private:
+  [[noreturn]] void bad(const std::string& what) const {
+    refuse(path_, "corrupt 3MF package: " + what + "; re-export or re-download the file");
+  }
+  std::string read_at(std::uint64_t off, std::size_t n) {
+    std::string s(n, '\0');
+    in_.clear();
+    in_.seekg(static_cast<std::streamoff>(off));
+    in_.read(&s[0], static_cast<std::streamsize>(n));
+    s.resize(static_cast<std::size_t>(std::max<std::streamsize>(in_.gcount(), 0)));
+    return s;
+  }
+  static std::uint32_t u16(const std::string& s, std::size_t o) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(s[o]) |
+                                      (static_cast<unsigned char>(s[o + 1]) << 8));
+  }
+  static std::uint32_t u32(const std::string& s, std::size_t o) {
+    return u16(s, o) | (u16(s, o + 2) << 16);
+  }
+  std::string path_;
+  std::ifstream in_;
+  std::vector<Entry> entries_;
+  bool zip64_{false};
+};
+
+/// The value of attribute `key` in the XML tag text `tag` (e.g. `<model unit="mm"`).
+std::optional<std::string> xml_attribute(const std::string& tag, const std::string& key) {
+  for (std::size_t p = tag.find(key); p != std::string::npos; p = tag.find(key, p + 1)) {
+    if (p == 0 || !std::isspace(static_cast<unsigned char>(tag[p - 1]))) continue;
+    std::size_t q = p + key.size();
+    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
+    if (q >= tag.size() || tag[q] != '=') continue;
+    ++q;
+    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
+    if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
+    const std::size_t e = tag.find(tag[q], q + 1);
+    if (e == std::string::npos) return std::nullopt;
+    return tag.substr(q + 1, e - q - 1);
+  }
+  return std::nullopt;
+}
+
+/// 3MF: checks the package (see Zip) and returns the model's unit attribute
+/// ("millimeter" when absent, per the specification), which assimp ignores;
+/// nullopt for a ZIP64 package (left to assimp).
+std::optional<std::string> check_3mf(const std::string& path, std::uintmax_t size) {
+  Zip zip(path, size);
+  if (zip.zip64()) return std::nullopt;
+  for (const Zip::Entry& e : zip.entries()) zip.extract(e);  // every CRC
+  // The model part the package's relationships name (assimp asserts it exists).
+  const Zip::Entry* rels = zip.find("_rels/.rels", /*exact=*/true);
+  if (rels == nullptr)
+    refuse(path, "not a 3MF package: it has no _rels/.rels naming its 3D model; re-export it");
+  const std::string r = zip.extract(*rels, 1 << 20);
+  const Zip::Entry* model = nullptr;
+  for (std::size_t p = r.find("<Relationship"); p != std::string::npos;
+       p = r.find("<Relationship", p + 1)) {
+    const std::string tag = r.substr(p, r.find('>', p) - p);
+    const auto type = xml_attribute(tag, "Type");
+    const auto target = xml_attribute(tag, "Target");
+    if (!type || !target || *type != "http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel")
+      continue;
+    std::string t = *target;
+    if (!t.empty() && t[0] == '/') t.erase(0, 1);
+    model = zip.find(t, /*exact=*/true);
+    if (model == nullptr)
+      refuse(path, "corrupt 3MF package: its 3D model part '" + *target +
+                       "' is missing; re-export or re-download the file");
+    break;
+  }
+  if (model == nullptr)
+    refuse(path, "not a 3MF package: its _rels/.rels names no 3D model; re-export it");
+  const std::string xml = zip.extract(*model, 1 << 16);
+  const std::size_t m = xml.find("<model");
+  if (m == std::string::npos)
+    refuse(path, "corrupt 3MF package: the model part has no <model> element; re-export it");
+  const std::size_t close = xml.find('>', m);
+  const auto unit = xml_attribute(
+      xml.substr(m, close == std::string::npos ? std::string::npos : close - m), "unit");
+  return lower(unit ? *unit : std::string("millimeter"));
+}
+
+/// COLLADA: assimp 5.2's parser loops forever on an index list (<p>, <vcount>,
+/// <v>, <h>) holding anything but digits and white space, so scan them first.
+void check_collada(const std::string& path) {
+  Reader r(path, 0);
+  std::string name;
+  std::uint64_t line = 1;
+  for (int c = r.get(); c >= 0; c = r.get()) {
+    if (c == '\n') ++line;
+    if (c != '<') continue;
+    name.clear();
+    while ((c = r.peek()) >= 0 && (std::isalnum(c) || c == '_' || c == ':' || c == '-')) {
+      name.push_back(static_cast<char>(c));
+      r.get();
+    }
+    const std::size_t colon = name.rfind(':');
+    const std::string local = colon == std::string::npos ? name : name.substr(colon + 1);
+    if (local != "p" && local != "vcount" && local != "v" && local != "h") continue;
+    int prev = 0;
+    while ((c = r.get()) >= 0 && c != '>') {  // the attributes
+      if (c == '\n') ++line;
+      prev = c;
+    }
+    if (c < 0 || prev == '/') continue;  // the end, or an empty element
+    while ((c = r.peek()) >= 0 && c != '<') {
+      r.get();
+      if (c == '\n') ++line;
+      if (!std::isdigit(c) && c != ' ' && c != '\t' && c != '\r' && c != '\n') {
+        std::string shown =
+            std::isprint(c) ? std::string(1, static_cast<char>(c)) : "byte " + std::to_string(c);
+        refuse(path, "malformed COLLADA: the <" + name + "> index list on line " +
+                         std::to_string(line) + " holds '" + shown +
+                         "', not only whole numbers; re-export or re-download the file");
+      }
+    }
+  }
+}
+
 double collada_unit(const std::string& path, std::string* name) {
   const std::string head = read_head(path, 1 << 18);
   const std::size_t a = head.find("<asset");
@@ -497,120 +903,12 @@ double collada_unit(const std::string& path, std::string* name) {
   if (u == std::string::npos || (a_end != std::string::npos && u > a_end)) return 1.0;
   const std::size_t close = head.find('>', u);
   const std::string tag = head.substr(u, close == std::string::npos ? 256 : close - u);
-  auto attr = [&](const std::string& key) -> std::optional<std::string> {
-    for (std::size_t p = tag.find(key); p != std::string::npos; p = tag.find(key, p + 1)) {
-      std::size_t q = p + key.size();
-      if (p > 0 && !std::isspace(static_cast<unsigned char>(tag[p - 1]))) continue;
-      while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-      if (q >= tag.size() || tag[q] != '=') continue;
-      ++q;
-      while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-      if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
-      const std::size_t e = tag.find(tag[q], q + 1);
-      if (e == std::string::npos) return std::nullopt;
-      return tag.substr(q + 1, e - q - 1);
-    }
-    return std::nullopt;
-  };
-  if (auto n = attr("name")) *name = *n;
-  const auto m = attr("meter");
+  if (auto n = xml_attribute(tag, "name")) *name = *n;
+  const auto m = xml_attribute(tag, "meter");
   if (!m) return 1.0;
   char* end = nullptr;
   const double v = std::strtod(m->c_str(), &end);
   return (end != m->c_str() && std::isfinite(v) && v > 0) ? v : 1.0;
-}
-
-/// 3MF: the unit attribute of the model part ("millimeter" when absent, per the
-/// specification). assimp ignores it. nullopt when the package cannot be read
-/// here (assimp reports a broken one).
-std::optional<std::string> threemf_unit(const std::string& path, std::uintmax_t size) {
-  std::ifstream in(path, std::ios::binary);
-  auto read_at = [&](std::uint64_t off, std::size_t n) {
-    std::string s(n, '\0');
-    in.clear();
-    in.seekg(static_cast<std::streamoff>(off));
-    in.read(&s[0], static_cast<std::streamsize>(n));
-    s.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-    return s;
-  };
-  auto u16 = [](const std::string& s, std::size_t o) {
-    return static_cast<std::uint32_t>(static_cast<unsigned char>(s[o]) |
-                                      (static_cast<unsigned char>(s[o + 1]) << 8));
-  };
-  auto u32 = [&](const std::string& s, std::size_t o) { return u16(s, o) | (u16(s, o + 2) << 16); };
-  // The end of central directory record, within the last 64 kB + 22 bytes.
-  const std::uint64_t tail_n = std::min<std::uint64_t>(size, 65557);
-  const std::string tail = read_at(size - tail_n, static_cast<std::size_t>(tail_n));
-  std::size_t eocd = std::string::npos;
-  for (std::size_t i = tail.size() >= 22 ? tail.size() - 22 + 1 : 0; i-- > 0;)
-    if (tail.compare(i, 4, "PK\x05\x06") == 0) {
-      eocd = i;
-      break;
-    }
-  if (eocd == std::string::npos || eocd + 22 > tail.size()) return std::nullopt;
-  const std::uint32_t entries = u16(tail, eocd + 10), cd_size = u32(tail, eocd + 12),
-                      cd_off = u32(tail, eocd + 16);
-  if (cd_off == 0xFFFFFFFFu || cd_size > (64u << 20)) return std::nullopt;
-  const std::string cd = read_at(cd_off, cd_size);
-  std::size_t p = 0;
-  std::uint32_t best_method = 0, best_csize = 0, best_local = 0;
-  int best_rank = 0;
-  for (std::uint32_t i = 0; i < entries && p + 46 <= cd.size(); ++i) {
-    if (cd.compare(p, 4, "PK\x01\x02") != 0) return std::nullopt;
-    const std::uint32_t method = u16(cd, p + 10), csize = u32(cd, p + 20), nlen = u16(cd, p + 28),
-                        xlen = u16(cd, p + 30), clen = u16(cd, p + 32), local = u32(cd, p + 42);
-    if (p + 46 + nlen > cd.size()) return std::nullopt;
-    const std::string name = lower(cd.substr(p + 46, nlen));
-    const int rank = name == "3d/3dmodel.model" ? 2 : (name.size() > 6 &&
-                     name.compare(name.size() - 6, 6, ".model") == 0) ? 1 : 0;
-    if (rank > best_rank) {
-      best_rank = rank;
-      best_method = method;
-      best_csize = csize;
-      best_local = local;
-    }
-    p += 46 + nlen + xlen + clen;
-  }
-  if (best_rank == 0) return std::nullopt;
-  const std::string lh = read_at(best_local, 30);
-  if (lh.size() < 30 || lh.compare(0, 4, "PK\x03\x04") != 0) return std::nullopt;
-  const std::uint64_t data = best_local + 30ull + u16(lh, 26) + u16(lh, 28);
-  const std::string comp = read_at(data, std::min<std::uint32_t>(best_csize, 1u << 20));
-  std::string xml;
-  if (best_method == 0) {
-    xml = comp.substr(0, 1 << 16);
-  } else if (best_method == 8) {
-    z_stream zs{};
-    if (inflateInit2(&zs, -MAX_WBITS) != Z_OK) return std::nullopt;
-    xml.assign(1 << 16, '\0');
-    zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(comp.data()));
-    zs.avail_in = static_cast<uInt>(comp.size());
-    zs.next_out = reinterpret_cast<Bytef*>(&xml[0]);
-    zs.avail_out = static_cast<uInt>(xml.size());
-    const int rc = inflate(&zs, Z_SYNC_FLUSH);
-    xml.resize(zs.total_out);
-    inflateEnd(&zs);
-    if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR) return std::nullopt;
-  } else {
-    return std::nullopt;
-  }
-  std::size_t m = xml.find("<model");
-  if (m == std::string::npos) return std::nullopt;
-  const std::size_t close = xml.find('>', m);
-  const std::string tag = xml.substr(m, close == std::string::npos ? std::string::npos : close - m);
-  for (std::size_t u = tag.find("unit"); u != std::string::npos; u = tag.find("unit", u + 1)) {
-    if (u == 0 || !std::isspace(static_cast<unsigned char>(tag[u - 1]))) continue;
-    std::size_t q = u + 4;
-    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-    if (q >= tag.size() || tag[q] != '=') continue;
-    ++q;
-    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-    if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
-    const std::size_t e = tag.find(tag[q], q + 1);
-    if (e == std::string::npos) return std::nullopt;
-    return lower(tag.substr(q + 1, e - q - 1));
-  }
-  return std::string("millimeter");
 }
 
 std::optional<double> threemf_unit_metres(const std::string& unit) {
@@ -764,11 +1062,19 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
                      "or --scale");
   const std::uintmax_t size = check_file(path);
   const std::string ext = extension_of(path);
-  if (ext == "stl") check_stl(path, size, options.max_triangles);
+  std::string stl_warning;
+  if (ext == "stl") stl_warning = check_stl(path, size, options.max_triangles);
   if (ext == "ply") check_ply(path);
   if (ext == "off") check_off(path);
+  if (ext == "glb") check_glb(path, size);
+  if ((ext == "dae" || ext == "xml") &&
+      lower(read_head(path, 4096)).find("<collada") != std::string::npos)
+    check_collada(path);
+  std::optional<std::string> threemf_unit;
+  if (ext == "3mf") threemf_unit = check_3mf(path, size);
 
   LoadReport rep;
+  if (!stl_warning.empty()) rep.warnings.push_back(stl_warning);
   install_logger();
   LogCapture log;
   Assimp::Importer importer;
@@ -782,8 +1088,9 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
   try {
     scene = importer.ReadFile(path, 0);
   } catch (const std::bad_alloc&) {
-    refuse(path, "out of memory while reading it (the file declares more data than fits); "
-                 "check the file or raise --max-triangles only if it is genuine");
+    refuse(path,
+           "out of memory while reading it (the file declares more data than fits); "
+           "check the file or raise --max-triangles only if it is genuine");
   } catch (const std::exception& e) {
     refuse(path, std::string("cannot read it: ") + e.what() + "; the file is malformed");
   }
@@ -799,15 +1106,20 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
                          "OFF, glTF/GLB, COLLADA (.dae) or 3MF");
       refuse(path, "not a valid ." + ext + " file: assimp's ." + ext +
                        " reader did not recognise the content (random or corrupt bytes, or a "
-                       "wrong extension); re-export or re-download the mesh");
+                       "wrong extension)" +
+                       content_hint(path, ext) + "; re-export or re-download the mesh");
     }
-    refuse(path, "malformed or truncated " + (ext.empty() ? std::string("file") : "." + ext + " file") +
-                     ": assimp: " + err + "; re-export or re-download the mesh");
+    refuse(path, "malformed or truncated " +
+                     (ext.empty() ? std::string("file") : "." + ext + " file") + ": assimp: " +
+                     err + content_hint(path, ext) + "; re-export or re-download the mesh");
   }
+  bool collada = false;
   {
     const int idx = importer.GetPropertyInteger("importerIndex", -1);
-    const aiImporterDesc* desc = idx >= 0 ? importer.GetImporterInfo(static_cast<size_t>(idx))
-                                          : nullptr;
+    const aiImporterDesc* desc =
+        idx >= 0 ? importer.GetImporterInfo(static_cast<size_t>(idx)) : nullptr;
+    collada = desc != nullptr && desc->mName != nullptr &&
+              lower(desc->mName).find("collada") != std::string::npos;
     if (desc != nullptr && desc->mFileExtensions != nullptr) {
       std::istringstream exts(lower(desc->mFileExtensions));
       std::string first, e;
@@ -870,22 +1182,28 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
     } else if (scene->mNumMeshes == 0) {
       what += " (no meshes at all)";
     }
-    if ((rep.format == "obj" || rep.format == "off") &&
-        read_head(path, 4096).find('\0') != std::string::npos)
-      what += "; it holds binary data, so it is probably not a ." + ext + " file";
-    refuse(path, what + "; a grasp needs a surface mesh");
+    refuse(path, what + content_hint(path, ext) + "; a grasp needs a surface mesh");
   }
-  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  try {
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  } catch (const std::exception& e) {
+    refuse(path, std::string("cannot triangulate it: ") + e.what() + "; the file is malformed");
+  }
   if (scene == nullptr)
-    refuse(path, "malformed " + rep.format + " file: assimp: " +
-                     trim(importer.GetErrorString()) + "; re-export the mesh");
+    refuse(path, "malformed " + rep.format + " file: assimp: " + trim(importer.GetErrorString()) +
+                     "; re-export the mesh");
 
   // Undo the unit COLLADA's reader applied, so that all formats mean the same by
   // "file unit"; warn when the file's unit is not what the caller assumes.
   Matrix4d root_fix = Matrix4d::Identity();
-  if (rep.format == "dae") {
+  if (collada && rep.format == "zae") {
+    rep.warnings.push_back(
+        "the unit inside a COLLADA archive (.zae) is not read here, and "
+        "assimp applies it: coordinates are metres times " +
+        fmt_double(options.scale) + " if the file declares its unit");
+  } else if (collada) {
     std::string unit_name = "meter";
-    const double unit = ext == "zae" ? 1.0 : collada_unit(path, &unit_name);
+    const double unit = collada_unit(path, &unit_name);
     if (unit != 1.0) root_fix.topLeftCorner<3, 3>() /= unit;
     if (!same_scale(unit, options.scale))
       rep.warnings.push_back("the COLLADA file declares its unit as '" + unit_name + "' (" +
@@ -893,13 +1211,14 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
                              fmt_double(options.scale) + " m: if the unit is right, pass " +
                              unit_hint(unit));
   } else if (rep.format == "3mf") {
-    const std::optional<std::string> unit = threemf_unit(path, size);
+    const std::optional<std::string>& unit = threemf_unit;
     const std::optional<double> metres = unit ? threemf_unit_metres(*unit) : std::nullopt;
     if (!metres) {
       if (same_scale(options.scale, 1.0))
-        rep.warnings.push_back("cannot tell the 3MF file's unit (3MF's default is the "
-                               "millimetre); coordinates are read as metres: for a file in "
-                               "millimetres pass --units mm (--scale 0.001)");
+        rep.warnings.push_back(
+            "cannot tell the 3MF file's unit (3MF's default is the "
+            "millimetre); coordinates are read as metres: for a file in "
+            "millimetres pass --units mm (--scale 0.001)");
     } else if (!same_scale(*metres, options.scale)) {
       rep.warnings.push_back("the 3MF file's unit is '" + *unit + "' (" + fmt_double(*metres) +
                              " m); coordinates are read as file units times " +
@@ -934,16 +1253,20 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
     }
   }
   if (rep.input_triangles > options.max_triangles)
-    refuse(path, "has " + count_str(rep.input_triangles) + " triangles, more than "
-                     "--max-triangles " + count_str(options.max_triangles) +
+    refuse(path, "has " + count_str(rep.input_triangles) +
+                     " triangles, more than "
+                     "--max-triangles " +
+                     count_str(options.max_triangles) +
                      "; simplify the mesh or raise --max-triangles");
 
   if (rep.input_triangles > static_cast<std::size_t>(std::numeric_limits<int>::max() / 3))
-    refuse(path, "has " + count_str(rep.input_triangles) + " triangles, more than a mesh with "
-                 "int indices can hold; simplify the mesh");
+    refuse(path, "has " + count_str(rep.input_triangles) +
+                     " triangles, more than a mesh with "
+                     "int indices can hold; simplify the mesh");
   if (rep.input_triangles == 0)  // (surface meshes exist, but no node uses them)
-    refuse(path, "contains no triangles: the scene's nodes use none of its meshes; re-export "
-                 "the mesh with its objects visible");
+    refuse(path,
+           "contains no triangles: the scene's nodes use none of its meshes; re-export "
+           "the mesh with its objects visible");
 
   // Merge: transform, scale, weld by exact position.
   TriangleMesh out;
@@ -986,7 +1309,8 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
           if (!p.allFinite())
             refuse(path, "vertex " + std::to_string(v) + " of " + mesh_name(m, instances[n].index) +
                              " is not finite after the node transforms and the scale " +
-                             fmt_double(options.scale) + "; check the file's transforms and "
+                             fmt_double(options.scale) +
+                             "; check the file's transforms and "
                              "--scale");
           map[v] = welder.insert(p);
         }
@@ -1007,11 +1331,14 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options, Load
       const Vector3d& a = out.vertices[static_cast<std::size_t>(t[0])];
       const Vector3d& b = out.vertices[static_cast<std::size_t>(t[1])];
       const Vector3d& c = out.vertices[static_cast<std::size_t>(t[2])];
-      const double l2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+      const double l2 =
+          std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
       degenerate = !((b - a).cross(c - a).norm() > 1e-12 * l2);
     }
-    if (degenerate) ++rep.degenerate_dropped;
-    else out.triangles[kept++] = t;
+    if (degenerate)
+      ++rep.degenerate_dropped;
+    else
+      out.triangles[kept++] = t;
   }
   out.triangles.resize(kept);
   std::vector<int> remap(out.vertices.size(), -1);

@@ -50,13 +50,35 @@ s=[g['score'] for g in d['grasps']]; assert s == sorted(s, reverse=True)
 " 2>"$tmp/perr" && ok || bad "plan $mesh: $(tail -1 "$tmp/perr")"
 done
 
+# The paper's example (a) from the shipped mesh: three contacts on the flats, 25 mm
+# out, centred on the axis, normals concurrent, and the paper's forces.
+"$grasp" plan "$root/meshes/hex_nut.obj" --load "$root/examples/hex_nut_twist.json" --mu 0.25 \
+  --safety 1 --weights concurrency=1,axis=1,friction=0,force=0,isotropy=0 --candidates 900 \
+  >"$tmp/nut.json" 2>/dev/null
+"$py" - "$tmp/nut.json" <<'PY' && ok || bad "hex nut: not the paper's grasp"
+import json, math, sys
+g = json.load(open(sys.argv[1]))["grasps"][0]
+h = g["heuristic"]
+assert h["normal_concurrency_deg"] < 1 and h["axis_offset"] < 0.01, h
+for c in g["contacts"]:
+    r = math.hypot(c["position"][0], c["position"][1])
+    assert abs(r - 0.025) < 2e-4, r
+    eq, it = c["equilibrating_force"], c["interaction_force"]
+    assert abs(math.hypot(eq[0], eq[1]) - 13.333) < 0.4 and abs(eq[2] - 3.333) < 0.05, eq
+    assert abs(math.hypot(*it) - 54.97) < 1.7, it
+    assert abs(c["tan_phi_predicted"] - 0.25) < 1e-6
+PY
+
 # Two fingers, a file load, units.
 run "two fingers" 0 "" plan "$root/meshes/cylinder.obj" --fingers 2 --candidates 300
 printf '{"force": [0, 0, 5], "point": [0, 0, 0], "couple": [0, 0, 0.2]}' >"$tmp/load.json"
 run "load file" 0 "" plan "$root/meshes/cylinder.obj" --load "$tmp/load.json" --candidates 300
 "$py" -c "import json; d=json.load(open('$tmp/out')); assert d['load']['source']=='file' and d['load']['couple'][2]==0.2" && ok || bad "load file: not in output"
-run "units mm" 0 "" plan "$root/meshes/box.obj" --scale 1000 --candidates 50
-"$py" -c "import json; d=json.load(open('$tmp/out')); assert abs(d['mesh']['bbox']['max'][0]-30.0)<1e-6, d['mesh']['bbox']" && ok || bad "scale 1000: bbox not scaled"
+run "units mm" 0 "" plan "$root/tests/data/mesh/box_mm.obj" --units mm --candidates 50
+"$py" -c "import json; d=json.load(open('$tmp/out')); assert abs(d['mesh']['bbox']['max'][0]-0.03)<1e-9, d['mesh']['bbox']" && ok || bad "--units mm: bbox not in metres"
+# A box 1000 times too big for the hand: nothing survives, exit 1, stats say why.
+run "nothing survives" 1 "" plan "$root/meshes/box.obj" --scale 1000 --candidates 50
+"$py" -c "import json; d=json.load(open('$tmp/out')); assert d['grasps'] == [] and d['stats']['why_none'] and d['stats']['rejected']['out_of_span'] == 50" && ok || bad "exit 1 without a reason"
 
 # Same seed, same grasps, whatever the thread count.
 "$grasp" plan "$root/meshes/mug.obj" --candidates 400 --seed 9 --threads 1 >"$tmp/t1.json" 2>/dev/null
