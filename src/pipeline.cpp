@@ -190,25 +190,30 @@ ordered_json plan_mesh(const PlanRequest& req, bool* found, std::vector<std::str
     load.couple_O.setZero();
   }
 
-  // The CGAL and FCL trees are independent: build them on two threads.
+  // The CGAL and FCL trees are independent: build them on two threads, unless
+  // the caller asked for one (batch runs one plan per core).
   t = Clock::now();
   std::unique_ptr<Reachability> reach_ptr;
   std::exception_ptr reach_error;
-  std::thread builder([&] {
+  auto build_reach = [&] {
     try {
       reach_ptr = std::make_unique<Reachability>(mesh, hand);
     } catch (...) {
       reach_error = std::current_exception();
     }
-  });
+  };
+  const bool one_thread = req.plan.threads == 1;
+  std::thread builder;
+  if (one_thread) build_reach();
+  else builder = std::thread(build_reach);
   std::unique_ptr<Surface> surface_ptr;
   try {
     surface_ptr = std::make_unique<Surface>(mesh);
   } catch (...) {
-    builder.join();
+    if (builder.joinable()) builder.join();
     throw;
   }
-  builder.join();
+  if (builder.joinable()) builder.join();
   if (reach_error) std::rethrow_exception(reach_error);
   const Surface& surface = *surface_ptr;
   const Reachability& reach = *reach_ptr;

@@ -235,9 +235,12 @@ TEST_P(EveryN, MatchesTheOneGraspPathOnRandomAndDegenerateGrasps) {
   }
 }
 
-TEST_P(EveryN, MatchesThePaperInteractionUpToFourContacts) {
+// kPaper equals the batch's centroid rule only up to n = 4 (one interaction
+// degree of freedom), so this runs for n = 2..4 only.
+class UpToFour : public ::testing::TestWithParam<int> {};
+
+TEST_P(UpToFour, MatchesThePaperInteraction) {
   const int n = GetParam();
-  if (n > 4) GTEST_SKIP() << "kPaper differs from kCentroid for n > 4";
   const GraspBatch batch = make_batch(n, 2000, 300, 2000 + n);
   const Compare cmp = compare_with_one_grasp(batch, Interaction::kPaper);
   EXPECT_EQ(cmp.disagreements, 0) << cmp.disagreements << " of " << cmp.values
@@ -245,6 +248,8 @@ TEST_P(EveryN, MatchesThePaperInteractionUpToFourContacts) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ForceDistributionBatch, EveryN, ::testing::Range(2, 9),
+                         [](const auto& info) { return "n" + std::to_string(info.param); });
+INSTANTIATE_TEST_SUITE_P(ForceDistributionBatch, UpToFour, ::testing::Range(2, 5),
                          [](const auto& info) { return "n" + std::to_string(info.param); });
 
 // The two-contact grasps that can be carried: the load through the joining line.
