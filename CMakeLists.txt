@@ -34,6 +34,8 @@ endif()
 add_library(grasp_surface OBJECT src/surface.cpp)
 target_include_directories(grasp_surface PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(grasp_surface PRIVATE Eigen3::Eigen CGAL::CGAL)
+# g++ 12 reports false "maybe uninitialized" inside CGAL's and Boost's headers.
+target_compile_options(grasp_surface PRIVATE -Wno-maybe-uninitialized)
 
 # The core library: all logic lives here; the executable is a thin CLI.
 add_library(grasp_core

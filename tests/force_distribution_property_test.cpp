@@ -90,8 +90,9 @@ TEST_P(EveryOption, EquilibriumAndFrictionBoundHoldOnRandomGrasps) {
       }
     }
   }
-  if (interaction == Interaction::kPaper || interaction == Interaction::kCentroid)
+  if (interaction == Interaction::kPaper || interaction == Interaction::kCentroid) {
     EXPECT_GT(at_mu, trials * 9 / 10);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

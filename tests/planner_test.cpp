@@ -99,7 +99,9 @@ TEST(Planner, SymmetricStrategyBeatsTheRandomBaseline) {
   const PlanResult b = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), symmetric_only);
   ASSERT_FALSE(b.grasps.empty());
   EXPECT_GT(b.stats.holding, a.stats.holding);
-  if (!a.grasps.empty()) EXPECT_GT(b.grasps[0].score, a.grasps[0].score);
+  if (!a.grasps.empty()) {
+    EXPECT_GT(b.grasps[0].score, a.grasps[0].score);
+  }
   EXPECT_LT(b.grasps[0].terms.axis_offset, 0.05);
   EXPECT_LT(b.grasps[0].terms.normal_concurrency_deg, 5.0);
 }
