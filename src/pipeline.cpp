@@ -195,14 +195,14 @@ ordered_json plan_mesh(const PlanRequest& req, bool* found, std::vector<std::str
   t = Clock::now();
   std::unique_ptr<Reachability> reach_ptr;
   std::exception_ptr reach_error;
+  const bool one_thread = req.plan.threads == 1;
   auto build_reach = [&] {
     try {
-      reach_ptr = std::make_unique<Reachability>(mesh, hand);
+      reach_ptr = std::make_unique<Reachability>(mesh, hand, one_thread ? 1 : 0);
     } catch (...) {
       reach_error = std::current_exception();
     }
   };
-  const bool one_thread = req.plan.threads == 1;
   std::thread builder;
   if (one_thread) build_reach();
   else builder = std::thread(build_reach);

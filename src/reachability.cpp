@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -19,8 +22,12 @@
 
 namespace grasp {
 
+using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+
 struct Reachability::Impl {
-  fcl::BVHModel<fcl::OBBRSSd> bvh;
+  // The object's triangles in spatially compact chunks, one BVH each, so that
+  // the (slow, O(n log n)) OBBRSS fitting of a large mesh runs on several threads.
+  std::vector<std::unique_ptr<Bvh>> bvhs;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
   Eigen::Vector3d box_min, box_max;
@@ -107,7 +114,7 @@ fcl::Transform3d capsule_pose(const Finger& g, const HandModel& h) {
 
 }  // namespace
 
-Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand)
+Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int build_threads)
     : impl_(std::make_unique<Impl>()), hand_(hand) {
   validate_hand(hand, "hand '" + hand.name + "'");
   if (mesh.triangles.empty())
@@ -133,10 +140,43 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand)
       m.box_min = m.box_min.cwiseMin(mesh.vertices[k]);
       m.box_max = m.box_max.cwiseMax(mesh.vertices[k]);
     }
-  if (m.bvh.beginModel(static_cast<int>(tris.size()), nv) != fcl::BVH_OK ||
-      m.bvh.addSubModel(mesh.vertices, tris) != fcl::BVH_OK || m.bvh.endModel() != fcl::BVH_OK)
-    throw std::invalid_argument("Reachability: FCL could not build the mesh's BVH");
-  m.bvh.computeLocalAABB();
+  // Chunks: halves by the triangles' centroids along the longest box axis.
+  const int chunks = tris.size() > 20000 ? 2 : 1;
+  std::vector<std::vector<fcl::Triangle>> parts(chunks);
+  if (chunks == 1) {
+    parts[0] = std::move(tris);
+  } else {
+    int axis = 0;
+    (m.box_max - m.box_min).maxCoeff(&axis);
+    auto key = [&](const fcl::Triangle& t) {
+      return mesh.vertices[t[0]](axis) + mesh.vertices[t[1]](axis) + mesh.vertices[t[2]](axis);
+    };
+    const auto mid = tris.begin() + static_cast<std::ptrdiff_t>(tris.size() / 2);
+    std::nth_element(tris.begin(), mid, tris.end(),
+                     [&](const fcl::Triangle& a, const fcl::Triangle& b) { return key(a) < key(b); });
+    parts[0].assign(tris.begin(), mid);
+    parts[1].assign(mid, tris.end());
+  }
+  m.bvhs.resize(chunks);
+  std::vector<bool> built(chunks, false);
+  auto build = [&](int c) {
+    auto bvh = std::make_unique<Bvh>();
+    if (bvh->beginModel(static_cast<int>(parts[c].size()), nv) == fcl::BVH_OK &&
+        bvh->addSubModel(mesh.vertices, parts[c]) == fcl::BVH_OK && bvh->endModel() == fcl::BVH_OK) {
+      bvh->computeLocalAABB();
+      m.bvhs[c] = std::move(bvh);
+      built[c] = true;
+    }
+  };
+  if (chunks > 1 && build_threads != 1) {
+    std::thread other(build, 1);
+    build(0);
+    other.join();
+  } else {
+    for (int c = 0; c < chunks; ++c) build(c);
+  }
+  for (int c = 0; c < chunks; ++c)
+    if (!built[c]) throw std::invalid_argument("Reachability: FCL could not build the mesh's BVH");
   m.finger = fcl::Capsuled(hand.finger_radius, hand.finger_length);
   m.finger.computeLocalAABB();
   m.palm = fcl::Cylinderd(hand.palm_radius, hand.palm_thickness);
@@ -148,10 +188,14 @@ Reachability::~Reachability() = default;
 namespace {
 
 bool hits(const fcl::CollisionGeometryd& shape, const fcl::Transform3d& tf,
-          const fcl::BVHModel<fcl::OBBRSSd>& bvh) {
-  fcl::CollisionRequestd request;  // one contact, no contact data: a boolean query
-  fcl::CollisionResultd result;
-  return fcl::collide(&shape, tf, &bvh, fcl::Transform3d::Identity(), request, result) > 0;
+          const std::vector<std::unique_ptr<Bvh>>& bvhs) {
+  for (const auto& bvh : bvhs) {
+    fcl::CollisionRequestd request;  // one contact, no contact data: a boolean query
+    fcl::CollisionResultd result;
+    if (fcl::collide(&shape, tf, bvh.get(), fcl::Transform3d::Identity(), request, result) > 0)
+      return true;
+  }
+  return false;
 }
 
 /// Generalized winding number of the mesh about p (1 inside a closed outward mesh,
@@ -193,7 +237,7 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
 
   // (2) Each finger vs the object.
   for (int i = 0; i < n; ++i)
-    if (hits(impl_->finger, capsule_pose(g[i], h), impl_->bvh)) return Rejection::kFingerHitsObject;
+    if (hits(impl_->finger, capsule_pose(g[i], h), impl_->bvhs)) return Rejection::kFingerHitsObject;
 
   // (3) Finger pairs: capsules of equal radius r meet iff their axes come closer than 2r.
   const double d2 = 4.0 * h.finger_radius * h.finger_radius;
@@ -208,7 +252,7 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
     for (int i = 0; i < n; ++i) centroid += fingers[i].p_OC;
     centroid /= n;
     const Eigen::Vector3d centre = centroid + h.palm_offset * palm_axis;
-    if (hits(impl_->palm, frame_z(palm_axis, centre), impl_->bvh)) return Rejection::kPalmHitsObject;
+    if (hits(impl_->palm, frame_z(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
     if ((centre.array() >= m.box_min.array()).all() && (centre.array() <= m.box_max.array()).all() &&
         std::abs(winding_number(m.vertices, m.triangles, centre)) > 0.5)
@@ -223,12 +267,14 @@ double Reachability::finger_clearance(const FingerPlacement* fingers, int n) con
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
     const Finger g = place(fingers[i], hand_);
-    fcl::DistanceRequestd request;
-    fcl::DistanceResultd result;
-    const double d = fcl::distance(&impl_->finger, capsule_pose(g, hand_), &impl_->bvh,
-                                   fcl::Transform3d::Identity(), request, result);
-    // FCL reports -1 (or 0) for a shape that penetrates a mesh: clamp to 0.
-    best = std::min(best, std::max(0.0, d));
+    for (const auto& bvh : impl_->bvhs) {
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      const double d = fcl::distance(&impl_->finger, capsule_pose(g, hand_), bvh.get(),
+                                     fcl::Transform3d::Identity(), request, result);
+      // FCL reports -1 (or 0) for a shape that penetrates a mesh: clamp to 0.
+      best = std::min(best, std::max(0.0, d));
+    }
   }
   return best;
 }

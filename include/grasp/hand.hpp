@@ -104,7 +104,9 @@ class Reachability {
  public:
   /// @throws std::invalid_argument for a mesh without triangles, bad vertex indices
   /// or non-finite vertices, or a hand validate_hand rejects.
-  Reachability(const TriangleMesh& mesh, const HandModel& hand);
+  /// Builds the collision trees; a mesh over 20k triangles is split into two
+  /// spatial halves built on two threads unless `build_threads` is 1.
+  Reachability(const TriangleMesh& mesh, const HandModel& hand, int build_threads = 0);
   ~Reachability();
   Reachability(const Reachability&) = delete;
   Reachability& operator=(const Reachability&) = delete;
