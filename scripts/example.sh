@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One command for a newcomer: install, build, and run the main job on a bundled
-# example (the paper's hex nut): the finger forces as JSON on standard output.
+# example: `grasp plan` on the mug in meshes/, its three best grasps as JSON on
+# standard output (build messages go to stderr).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >&2
-./build/grasp solve examples/hex_nut.json
+./build/grasp plan meshes/mug.obj --top 3
