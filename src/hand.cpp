@@ -1,13 +1,10 @@
 // Hand presets, validation and JSON reading/writing (nlohmann-json).
 
 #include "grasp/hand.hpp"
+#include "grasp/json_io.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -67,17 +64,6 @@ bool read_bool(const json& j, const std::string& source, const char* field) {
     fail(source, field,
          "must be true or false, got " + type_of(j) + " " + j.dump() + "; write true or false");
   return j.get<bool>();
-}
-
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw std::invalid_argument(path + ": cannot read: it is a directory, not a hand JSON file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot open: " + std::strerror(errno));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw std::invalid_argument(path + ": cannot read: " + std::strerror(errno));
-  return text;
 }
 
 }  // namespace
@@ -196,7 +182,7 @@ HandModel load_hand(const std::string& name_or_path) {
     throw std::invalid_argument("hand '" + name_or_path +
                                 "': not a preset and no such file; use one of: " + preset_list() +
                                 ", or the path of a hand JSON file");
-  return parse_hand_json(read_text(name_or_path), name_or_path);
+  return parse_hand_json(read_text_file(name_or_path), name_or_path);
 }
 
 const char* to_string(Rejection r) {
