@@ -92,6 +92,10 @@ if(GRASP_BUILD_TESTS)
            $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_batch_test.sh
            $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
+  # Behaviour lock: byte-identical output (timings aside) for the examples,
+  # meshes/, the YCB objects and every bad file in tests/data/.
+  add_test(NAME golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/golden/check.sh
+           $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_plan_test.sh
            $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
