@@ -9,13 +9,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(GRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASP_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(GRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRASP_BUILD_BENCH "Build the Google Benchmark executable" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
-find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 find_package(assimp REQUIRED)
@@ -23,80 +24,93 @@ find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(OpenSSL REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# Warnings, -Werror and the sanitizers, for each of our own targets (never for
+# the libraries we find).
+add_library(grasp_warnings INTERFACE)
+target_compile_options(grasp_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${GRASP_WERROR}>:-Werror>)
 if(GRASP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  target_compile_options(grasp_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(grasp_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The stages, along the data flow; each is a folder in include/grasp/, src/ and
+# tests/. A .cpp dropped into src/<stage>/ is part of the library.
+set(GRASP_STAGES common mesh surface sample reach solve score plan io batch)
+set(GRASP_SOURCES)
+foreach(stage IN LISTS GRASP_STAGES)
+  file(GLOB_RECURSE stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/*.cpp)
+  list(APPEND GRASP_SOURCES ${stage_sources})
+endforeach()
+
 # CGAL's usage requirements include -frounding-math, which stops g++ from
-# vectorising; keep them to the one file that includes CGAL.
-add_library(grasp_surface OBJECT src/surface.cpp)
-target_include_directories(grasp_surface PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(grasp_surface PRIVATE Eigen3::Eigen CGAL::CGAL)
+# vectorising; keep them to the surface stage's files.
+file(GLOB GRASP_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/surface/*.cpp)
+list(REMOVE_ITEM GRASP_SOURCES ${GRASP_CGAL_SOURCES})
+add_library(grasp_surface OBJECT ${GRASP_CGAL_SOURCES})
+set_target_properties(grasp_surface PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(grasp_surface PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(grasp_surface PRIVATE Eigen3::Eigen CGAL::CGAL grasp_warnings)
 # g++ 12 reports false "maybe uninitialized" inside CGAL's and Boost's headers.
 target_compile_options(grasp_surface PRIVATE -Wno-maybe-uninitialized)
 
-# The core library: all logic lives here; the executable is a thin CLI.
-add_library(grasp_core
-  src/wrench.cpp
-  src/force_distribution.cpp
-  src/force_distribution_batch.cpp
-  src/optimal.cpp
-  src/json_io.cpp
-  src/atomic_file.cpp
-  src/mesh_io.cpp
-  $<TARGET_OBJECTS:grasp_surface>
-  src/hand.cpp
-  src/reachability.cpp
-  src/sampler.cpp
-  src/heuristic.cpp
-  src/planner.cpp
-  src/pipeline.cpp
-  src/batch.cpp)
-target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(grasp_core PRIVATE ${GLPK_INCLUDE_DIR})
-# Heavy libraries stay private: their headers appear in one .cpp each.
+# The library: all logic lives here; the executable is a thin CLI.
+add_library(grasp_core ${GRASP_SOURCES} $<TARGET_OBJECTS:grasp_surface>)
+set_target_properties(grasp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
+# Heavy libraries and the JSON library stay private: their headers appear only
+# in .cpp files, never in include/grasp/.
 target_link_libraries(grasp_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE ${GLPK_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr)
-# sqrt without errno lets g++ vectorize the batched solver's loops.
-set_source_files_properties(src/force_distribution.cpp src/force_distribution_batch.cpp
-  PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+  PUBLIC Eigen3::Eigen Threads::Threads grasp_warnings
+  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr)
+# sqrt without errno lets g++ vectorize the solver's loops.
+file(GLOB GRASP_SOLVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/solve/*.cpp)
+set_source_files_properties(${GRASP_SOLVE_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 
-add_executable(grasp src/cli/main.cpp)
-target_include_directories(grasp PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(grasp PRIVATE grasp_core)
+file(GLOB GRASP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(grasp ${GRASP_CLI_SOURCES})
+target_include_directories(grasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(grasp PRIVATE grasp_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Shared fixtures (sphere, box, hex nut, random problems), for tests and bench/.
+file(GLOB GRASP_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
+if(GRASP_SUPPORT_SOURCES)
+  add_library(grasp_test_support STATIC ${GRASP_SUPPORT_SOURCES})
+  target_include_directories(grasp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(grasp_test_support PUBLIC grasp_core)
+else()
+  add_library(grasp_test_support INTERFACE)
+  target_include_directories(grasp_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(grasp_test_support INTERFACE grasp_core)
+endif()
 
 if(GRASP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_executable(grasp_tests
-    tests/wrench_test.cpp
-    tests/force_distribution_test.cpp
-    tests/force_distribution_property_test.cpp
-    tests/force_distribution_batch_test.cpp
-    tests/optimal_test.cpp
-    tests/json_io_test.cpp
-    tests/mesh_test.cpp
-    tests/surface_test.cpp
-    tests/hand_test.cpp
-    tests/heuristic_test.cpp
-    tests/planner_test.cpp)
-  target_link_libraries(grasp_tests PRIVATE grasp_core GTest::gtest GTest::gtest_main)
+  set(GRASP_TEST_SOURCES)
+  foreach(stage IN LISTS GRASP_STAGES)
+    file(GLOB stage_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${stage}/*_test.cpp)
+    list(APPEND GRASP_TEST_SOURCES ${stage_tests})
+  endforeach()
+  add_executable(grasp_tests ${GRASP_TEST_SOURCES})
+  target_include_directories(grasp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(grasp_tests PRIVATE grasp_test_support nlohmann_json::nlohmann_json
+                        GTest::gtest GTest::gtest_main)
   target_compile_definitions(grasp_tests PRIVATE GRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
+
   # End-to-end tests of the executable: exit codes, messages, atomic output.
-  add_test(NAME cli_solve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_solve_test.sh
-           $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_batch_test.sh
-           $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(cli solve plan batch)
+    add_test(NAME cli_${cli} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_${cli}_test.sh
+             $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
+  endforeach()
   # Behaviour lock: byte-identical output (timings aside) for the examples,
   # meshes/, the YCB objects and every bad file in tests/data/.
   add_test(NAME golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/golden/check.sh
-           $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli_plan COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_plan_test.sh
            $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_util.hpp"
-#include "grasp/force_distribution_batch.hpp"
+#include "grasp/solve/force_distribution_batch.hpp"
 
 namespace grasp::bench {
 namespace {

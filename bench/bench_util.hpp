@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "grasp/force_distribution.hpp"
+#include "grasp/solve/force_distribution.hpp"
 
 namespace grasp::bench {
 

@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_util.hpp"
-#include "grasp/force_distribution.hpp"
-#include "grasp/optimal.hpp"
+#include "grasp/solve/force_distribution.hpp"
+#include "grasp/solve/optimal.hpp"
 
 namespace grasp::bench {
 namespace {

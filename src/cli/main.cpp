@@ -21,12 +21,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "grasp/atomic_file.hpp"
-#include "grasp/batch.hpp"
-#include "grasp/force_distribution.hpp"
-#include "grasp/json_io.hpp"
-#include "grasp/optimal.hpp"
-#include "grasp/pipeline.hpp"
+#include "grasp/io/atomic_file.hpp"
+#include "grasp/batch/batch.hpp"
+#include "grasp/solve/force_distribution.hpp"
+#include "grasp/io/json_io.hpp"
+#include "grasp/solve/optimal.hpp"
+#include "grasp/plan/plan_mesh.hpp"
 
 namespace {
 

@@ -1,0 +1,82 @@
+#pragma once
+/// @file
+/// One mesh to ranked grasps: candidates, reachability, the force solve and the
+/// paper's posture heuristic. No I/O here.
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "grasp/solve/force_distribution.hpp"
+#include "grasp/reach/hand.hpp"
+#include "grasp/score/heuristic.hpp"
+#include "grasp/sample/sampler.hpp"
+#include "grasp/surface/surface.hpp"
+
+namespace grasp {
+
+struct PlanOptions {
+  SamplerOptions sampler;
+  HeuristicWeights weights;
+  SolveOptions solve;
+  /// The solver scales the squeeze for mu / safety_factor (the paper's "desired"
+  /// friction coefficient), while slipping is judged against the true mu: a margin
+  /// for normals that are not quite concurrent. 1 reproduces the paper exactly.
+  double safety_factor{1.25};
+  int top{10};      ///< how many grasps to keep
+  int threads{0};   ///< 0: all hardware threads
+};
+
+/// The hand frame H of a grasp: origin at the contact centroid. For n >= 3, z_H is
+/// the normal of the contacts' best-fit plane and x_H points at contact 0 within
+/// it; for n = 2, y_H runs from contact 0 to contact 1 (the closing direction) and
+/// z_H is perpendicular to it. z_H points away from the centre of mass (for a
+/// centroid at the centre of mass: against gravity, i.e. along the load force);
+/// the palm sits along +z_H.
+struct HandPose {
+  Eigen::Vector3d p_OH{kNaN, kNaN, kNaN};               ///< [m]
+  Eigen::Matrix3d R_OH{Eigen::Matrix3d::Constant(kNaN)};  ///< columns x_H, y_H, z_H
+  Eigen::Quaterniond q_OH{Eigen::Quaterniond::Identity()};  ///< w >= 0
+};
+
+struct PlannedGrasp {
+  int candidate{-1};  ///< index in the candidate list (the tie-break of the ranking)
+  Strategy strategy{Strategy::kRandom};
+  int n{0};
+  std::array<FingerPlacement, kMaxFingers> fingers{};
+  ForceDistribution forces;
+  HeuristicTerms terms;
+  double score{0.0};
+  HandPose pose;
+};
+
+struct PlanStats {
+  int candidates{0};
+  std::array<int, kRejectionCount> rejected{};  ///< by Rejection (index 0 unused)
+  int infeasible{0};     ///< the solver found no force distribution
+  int solved{0};         ///< reachable and solved
+  int holding{0};        ///< solved and no finger slips or pulls
+  SamplerStats sampler;
+  double seconds_sampling{0};
+  double seconds_reachability{0};  ///< summed over threads
+  double seconds_solve{0};         ///< summed over threads
+  double seconds_scoring{0};       ///< summed over threads
+  int threads{1};
+};
+
+struct PlanResult {
+  std::vector<PlannedGrasp> grasps;  ///< best first
+  PlanStats stats;
+};
+
+/// The hand frame for contacts with a given centre of mass and load.
+HandPose hand_pose(const FingerPlacement* fingers, int n, const Eigen::Vector3d& p_Ocom,
+                   const Wrench& load);
+
+/// Plans grasps. The result is the same for every thread count.
+PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
+                       const Eigen::Vector3d& p_Ocom, const PlanOptions& options);
+
+}  // namespace grasp

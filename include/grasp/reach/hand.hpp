@@ -1,0 +1,138 @@
+#pragma once
+/// @file
+/// The hand model and the reachability checks of a fingertip placement. FCL lives
+/// behind this interface, in src/reach/reachability.cpp only; the JSON reading (nlohmann)
+/// in src/reach/hand.cpp.
+///
+/// Geometry of a placement (all in the object frame O, metres). For finger i with
+/// contact p_i, outward unit normal n_i and unit approach a_i (away from the object):
+///  - the finger is a capsule of radius r = finger_radius whose tip-sphere centre is
+///    c_i = p_i + (r + clearance) n_i, so the tip clears its own contact by
+///    `clearance` (a tip that merely touches the surface at its contact is not a
+///    collision), and whose axis runs from c_i to c_i + finger_length a_i;
+///  - the palm (if has_palm) is a solid cylinder (disc) of radius palm_radius and
+///    height palm_thickness, axis palm_axis_O, centred at
+///    centroid(p_i) + palm_offset * palm_axis_O.
+/// The fingers are not checked against the palm (they are attached to it).
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "grasp/mesh/mesh.hpp"
+
+namespace grasp {
+
+/// A hand: n identical capsule fingers, an aperture, and an optional palm disc (see
+/// the file comment for the geometry). JSON field names are these member names.
+struct HandModel {
+  std::string name{"custom"};
+  int min_fingers{2};            ///< 2..5
+  int max_fingers{5};            ///< min_fingers..5
+  double finger_radius{0.008};   ///< capsule radius [m], > 0
+  double finger_length{0.08};    ///< [m], tip-sphere centre to the finger's base-sphere centre, > 0
+  double aperture{0.15};         ///< largest allowed distance between two contacts [m], > 0
+  /// Offset of the tip sphere off its contact along the normal [m], in
+  /// (0, finger_radius]: a tolerance so that the tip touching its own contact is not
+  /// reported as a collision. Anything else within `clearance` of the tip is missed.
+  double clearance{0.0005};
+  bool has_palm{false};
+  double palm_radius{0.04};      ///< [m], > 0
+  double palm_thickness{0.01};   ///< [m], > 0
+  /// Palm disc centre = contact centroid + palm_offset * palm axis (the hand frame's z) [m], > 0.
+  double palm_offset{0.09};
+};
+
+/// The shipped presets (also in hands/NAME.json, same values):
+///  - "three-finger": 3..5 fingers, r 0.008, length 0.08, aperture 0.15, palm
+///    radius 0.04, thickness 0.01, offset 0.11;
+///  - "parallel-jaw": 2 fingers, r 0.006, length 0.05, aperture 0.085, palm radius
+///    0.03, thickness 0.01, offset 0.07.
+/// Both keep clearance 0.0005. @throws std::invalid_argument for other names,
+/// listing the presets.
+HandModel hand_preset(const std::string& name);
+/// Names of the shipped presets.
+std::vector<std::string> hand_preset_names();
+/// Checks every field (positive lengths, 2 <= min_fingers <= max_fingers <= 5,
+/// 0 < clearance <= finger_radius, a non-empty name).
+/// @throws std::invalid_argument "SOURCE: field: what is wrong, how to fix".
+void validate_hand(const HandModel& hand, const std::string& source);
+/// Reads a hand from JSON text: an object with the field names of HandModel
+/// (snake_case); a missing field keeps its default, unknown keys are ignored, the
+/// result is validated as validate_hand does.
+/// @throws std::invalid_argument "SOURCE: field: what is wrong, how to fix".
+HandModel parse_hand_json(const std::string& text, const std::string& source);
+/// The hand as pretty JSON text that parse_hand_json reads back to the same values.
+std::string hand_to_json(const HandModel& hand);
+/// A preset name, else the path of a JSON file (parse_hand_json with the path as
+/// source). @throws std::invalid_argument (an unknown name that is not a file gets a
+/// message listing the presets).
+HandModel load_hand(const std::string& name_or_path);
+
+/// Why a placement was rejected.
+enum class Rejection {
+  kNone,
+  kOutOfSpan,         ///< two contacts farther apart than the aperture
+  kFingerHitsObject,  ///< a finger capsule meets the object
+  kFingersCollide,    ///< two finger capsules intersect
+  kPalmHitsObject,    ///< the palm disc meets the object (or lies inside it)
+};
+inline constexpr int kRejectionCount = 5;
+/// "none", "out_of_span", "finger_hits_object", "fingers_collide", "palm_hits_object".
+const char* to_string(Rejection r);
+
+/// One finger's placement, in the object frame.
+struct FingerPlacement {
+  Eigen::Vector3d p_OC{0.0, 0.0, 0.0};         ///< contact point [m]
+  Eigen::Vector3d normal_O{0.0, 0.0, 1.0};     ///< outward unit surface normal
+  Eigen::Vector3d approach_O{0.0, 0.0, 1.0};   ///< unit, finger axis direction away from the object
+};
+
+/// Checks placements against one object with one hand (BVH built once;
+/// check() is const and safe to call from several threads at once).
+///
+/// Collision caveats (FCL 0.7): a shape is tested against the mesh's triangles, not
+/// its solid. A finger always has its tip outside the object, so a finger that enters
+/// the solid crosses the surface and is found; the palm could lie wholly inside, so
+/// when FCL finds no palm contact the palm centre is also tested for being inside the
+/// mesh (generalized winding number, O(triangles), only when the centre is inside the
+/// mesh's bounding box). Touching is decided by libccd's MPR to about 1e-6 m.
+class Reachability {
+ public:
+  /// @throws std::invalid_argument for a mesh without triangles, bad vertex indices
+  /// or non-finite vertices, or a hand validate_hand rejects.
+  /// Builds the collision trees; a mesh over 20k triangles is split into two
+  /// spatial halves built on two threads unless `build_threads` is 1.
+  Reachability(const TriangleMesh& mesh, const HandModel& hand, int build_threads = 0);
+  ~Reachability();
+  Reachability(const Reachability&) = delete;
+  Reachability& operator=(const Reachability&) = delete;
+
+  /// The first failed check, in the order: (1) span (largest pairwise contact
+  /// distance <= aperture), (2) each finger capsule vs the object, (3) every pair of
+  /// finger capsules (exact segment distance < 2 r), (4) the palm vs the object (only
+  /// if has_palm); kNone when the hand can take this grasp.
+  /// `palm_axis_O` is the unit hand-frame z (from the contacts towards the palm); it
+  /// is unused without a palm. Directions are normalized here.
+  /// @throws std::invalid_argument if n is outside [min_fingers, max_fingers],
+  ///   fingers is null, or a direction is zero or non-finite.
+  Rejection check(const FingerPlacement* fingers, int n, const Eigen::Vector3d& palm_axis_O) const;
+
+  /// Smallest distance from any finger capsule (tip sphere included, placed as in
+  /// check()) to the object mesh [m]; 0 when one touches or penetrates, never
+  /// negative. A finger touching nothing but its own contact gives about
+  /// `clearance`. @throws std::invalid_argument as check() does, for any n >= 1.
+  double finger_clearance(const FingerPlacement* fingers, int n) const;
+
+  const HandModel& hand() const { return hand_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  HandModel hand_;
+};
+
+}  // namespace grasp

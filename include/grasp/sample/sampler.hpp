@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Candidate sets of fingertip contacts on a surface, by several strategies, each
+/// deterministic for a seed.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "grasp/surface/surface.hpp"
+#include "grasp/solve/wrench.hpp"
+
+namespace grasp {
+
+inline constexpr int kMaxFingers = 5;
+
+enum class Strategy {
+  kRandom,     ///< n area-weighted surface points: the baseline
+  kAntipodal,  ///< n = 2: a line through the wrench axis, its two outermost surface points,
+               ///< kept when each lies in the other's friction cone
+  kSymmetric,  ///< n contacts at evenly spaced angles about the wrench axis on a
+               ///< cross-section perpendicular to it near the centre of mass (one of
+               ///< 16 levels over the middle 60 % of the object's extent along the axis
+               ///< whose slice encloses the axis)
+};
+const char* to_string(Strategy s);
+
+/// One candidate: n contacts with their outward face normals.
+struct CandidateSet {
+  Strategy strategy{Strategy::kRandom};
+  int n{0};
+  std::array<SurfacePoint, kMaxFingers> points{};
+};
+
+struct SamplerOptions {
+  int fingers{3};             ///< 2..5
+  int candidates{1000};       ///< total, split evenly over the strategies that apply
+  std::uint64_t seed{0};
+  double mu{0.5};             ///< for the antipodal cone test
+  std::vector<Strategy> strategies{Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric};
+};
+
+/// What sampling made and why some attempts gave nothing.
+struct SamplerStats {
+  std::array<int, 3> made{};      ///< per Strategy
+  std::array<int, 3> attempts{};  ///< per Strategy
+  int antipodal_outside_cone{0};
+  int ray_missed{0};
+  int slice_missed{0};  ///< levels whose cross-section does not enclose the axis
+};
+
+/// Makes the candidates in a fixed order (strategy by strategy). The axis used is
+/// that of `load`, through the point of it nearest `p_Ocom`; a pure couple's axis
+/// runs through `p_Ocom`. Antipodal applies only to 2 fingers.
+std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& load,
+                                          const Eigen::Vector3d& p_Ocom,
+                                          const SamplerOptions& options, SamplerStats* stats);
+
+/// A double in [0, 1) from 53 bits of the generator: the same on every platform
+/// (std::uniform_real_distribution is implementation-defined).
+inline double uniform01(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
+
+}  // namespace grasp

@@ -1,0 +1,168 @@
+#include "grasp/plan/planner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <Eigen/Dense>
+
+namespace grasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Eigen::Vector3d;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// One candidate's evaluation, written by exactly one worker.
+struct Evaluation {
+  Rejection rejection{Rejection::kNone};
+  bool solved{false};
+  PlannedGrasp grasp;
+  double t_reach{0}, t_solve{0}, t_score{0};
+};
+
+}  // namespace
+
+HandPose hand_pose(const FingerPlacement* fingers, int n, const Vector3d& p_Ocom,
+                   const Wrench& load) {
+  HandPose pose;
+  Vector3d O = Vector3d::Zero();
+  for (int i = 0; i < n; ++i) O += fingers[i].p_OC / n;
+  pose.p_OH = O;
+  // Which way is "away from the object": from the COM to the centroid, or else
+  // along the load force (against gravity for a held object), or else +z.
+  Vector3d away = O - p_Ocom;
+  double scale = 0;
+  for (int i = 0; i < n; ++i) scale = std::max(scale, (fingers[i].p_OC - O).norm());
+  if (away.norm() < 1e-6 * scale) away = load.force_O;
+  if (away.norm() == 0.0) away = Vector3d::UnitZ();
+  away.normalize();
+  Vector3d x, y, z;
+  if (n == 2) {
+    y = (fingers[1].p_OC - fingers[0].p_OC).normalized();
+    z = away - away.dot(y) * y;
+    if (z.norm() < 1e-9) z = frame_with_z(y).col(0);
+    z.normalize();
+    x = y.cross(z);
+  } else {
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < n; ++i) C += (fingers[i].p_OC - O) * (fingers[i].p_OC - O).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
+    z = eig.eigenvectors().col(0);  // smallest spread: the plane normal
+    if (z.dot(away) < 0) z = -z;
+    x = fingers[0].p_OC - O;
+    x = (x - x.dot(z) * z).normalized();
+    y = z.cross(x);
+  }
+  pose.R_OH.col(0) = x;
+  pose.R_OH.col(1) = y;
+  pose.R_OH.col(2) = z;
+  pose.q_OH = Eigen::Quaterniond(pose.R_OH).normalized();
+  if (pose.q_OH.w() < 0) pose.q_OH.coeffs() *= -1.0;
+  return pose;
+}
+
+PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
+                       const Vector3d& p_Ocom, const PlanOptions& options) {
+  PlanResult result;
+  PlanStats& stats = result.stats;
+  const int n = options.sampler.fingers;
+
+  const auto t0 = Clock::now();
+  const std::vector<CandidateSet> candidates =
+      make_candidates(surface, load, p_Ocom, options.sampler, &stats.sampler);
+  stats.seconds_sampling = seconds_since(t0);
+  stats.candidates = static_cast<int>(candidates.size());
+
+  // The load's size in newtons: |F| plus its moment about the COM over the
+  // object's half-diagonal, so a pure couple has a size too.
+  double half_diagonal = 0.0;
+  for (const Vector3d& v : surface.mesh().vertices)
+    half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
+  const double load_magnitude =
+      load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12);
+
+  std::vector<Evaluation> evals(candidates.size());
+  auto evaluate = [&](size_t c) {
+    const CandidateSet& set = candidates[c];
+    Evaluation& ev = evals[c];
+    PlannedGrasp& g = ev.grasp;
+    g.candidate = static_cast<int>(c);
+    g.strategy = set.strategy;
+    g.n = n;
+    auto t = Clock::now();
+    for (int i = 0; i < n; ++i) {
+      g.fingers[i].p_OC = set.points[i].p_OS;
+      g.fingers[i].normal_O = set.points[i].normal_O;
+      g.fingers[i].approach_O = set.points[i].normal_O;
+    }
+    g.pose = hand_pose(g.fingers.data(), n, p_Ocom, load);
+    ev.rejection = reach.check(g.fingers.data(), n, g.pose.R_OH.col(2));
+    ev.t_reach = seconds_since(t);
+    if (ev.rejection != Rejection::kNone) return;
+    t = Clock::now();
+    std::array<Contact, kMaxFingers> contacts;
+    bool distinct = true;
+    for (int i = 0; i < n; ++i) {
+      contacts[i].p_OC = g.fingers[i].p_OC;
+      contacts[i].normal_O = g.fingers[i].normal_O;
+      contacts[i].mu = options.sampler.mu / options.safety_factor;
+      for (int j = 0; j < i; ++j) distinct = distinct && contacts[i].p_OC != contacts[j].p_OC;
+    }
+    if (distinct) solve_force_distribution(contacts.data(), n, load, options.solve, &g.forces);
+    ev.t_solve = seconds_since(t);
+    if (!distinct || !g.forces.feasible) return;
+    t = Clock::now();
+    for (int i = 0; i < n; ++i) contacts[i].mu = options.sampler.mu;  // judged by the true mu
+    g.terms = heuristic_terms(contacts.data(), n, g.forces);
+    g.score = heuristic_score(g.terms, options.weights, load_magnitude);
+    ev.solved = true;
+    ev.t_score = seconds_since(t);
+  };
+
+  int threads = options.threads > 0 ? options.threads
+                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, static_cast<int>(candidates.size())));
+  stats.threads = threads;
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t c = next++; c < candidates.size(); c = next++) evaluate(c);
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+
+  // Gather in candidate order, so the result does not depend on the schedule.
+  std::vector<const PlannedGrasp*> ranked;
+  for (const Evaluation& ev : evals) {
+    stats.seconds_reachability += ev.t_reach;
+    stats.seconds_solve += ev.t_solve;
+    stats.seconds_scoring += ev.t_score;
+    if (ev.rejection != Rejection::kNone) {
+      ++stats.rejected[static_cast<int>(ev.rejection)];
+    } else if (!ev.solved) {
+      ++stats.infeasible;
+    } else {
+      ++stats.solved;
+      stats.holding += holds(ev.grasp.terms);
+      ranked.push_back(&ev.grasp);
+    }
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const PlannedGrasp* a, const PlannedGrasp* b) {
+    return a->score > b->score;
+  });
+  const size_t keep = std::min(ranked.size(), static_cast<size_t>(std::max(0, options.top)));
+  for (size_t i = 0; i < keep; ++i) result.grasps.push_back(*ranked[i]);
+  return result;
+}
+
+}  // namespace grasp

@@ -1,0 +1,193 @@
+// The planner end to end on meshes built here: determinism, surface and
+// clearance checks by an independent path, and the paper's hex nut.
+#include "grasp/plan/planner.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "grasp/surface/surface.hpp"
+#include "support/test_meshes.hpp"
+
+namespace grasp {
+namespace {
+
+using Eigen::Vector3d;
+
+struct World {
+  TriangleMesh mesh;
+  std::unique_ptr<Surface> surface;
+  std::unique_ptr<Reachability> reach;
+  HandModel hand;
+  World(TriangleMesh m, const HandModel& h) : mesh(std::move(m)), hand(h) {
+    check_and_orient(&mesh);
+    surface = std::make_unique<Surface>(mesh);
+    reach = std::make_unique<Reachability>(mesh, hand);
+  }
+};
+
+Wrench weight_at(double mass, const Vector3d& com) {
+  Wrench w;
+  w.force_O = Vector3d(0, 0, 9.81 * mass);
+  w.p_OP = com;
+  return w;
+}
+
+PlanOptions options(int fingers, int candidates, int threads) {
+  PlanOptions o;
+  o.sampler.fingers = fingers;
+  o.sampler.candidates = candidates;
+  o.sampler.seed = 42;
+  o.threads = threads;
+  o.top = 25;
+  return o;
+}
+
+TEST(Planner, SameSeedSameGraspsAtAnyThreadCount) {
+  World w(testing::make_prism(48, 0.03, 0.1), hand_preset("three-finger"));
+  const Wrench load = weight_at(0.3, Vector3d::Zero());
+  const PlanResult one = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 1));
+  const PlanResult two = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 2));
+  const PlanResult again = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 2));
+  ASSERT_FALSE(one.grasps.empty());
+  ASSERT_EQ(one.grasps.size(), two.grasps.size());
+  ASSERT_EQ(one.stats.rejected, two.stats.rejected);
+  for (size_t g = 0; g < one.grasps.size(); ++g) {
+    EXPECT_EQ(one.grasps[g].candidate, two.grasps[g].candidate);
+    EXPECT_EQ(one.grasps[g].score, two.grasps[g].score);
+    EXPECT_EQ(two.grasps[g].score, again.grasps[g].score);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(one.grasps[g].fingers[i].p_OC, two.grasps[g].fingers[i].p_OC);
+      EXPECT_EQ(one.grasps[g].forces.contacts[i].force_O, two.grasps[g].forces.contacts[i].force_O);
+    }
+  }
+}
+
+TEST(Planner, ContactsLieOnTheSurfaceAndFingersClearTheObject) {
+  World w(testing::make_prism(32, 0.035, 0.09), hand_preset("three-finger"));
+  const PlanResult r = plan_grasps(*w.surface, *w.reach, weight_at(0.4, Vector3d::Zero()),
+                                   Vector3d::Zero(), options(3, 600, 2));
+  ASSERT_GT(r.grasps.size(), 5u);
+  const double radius = w.hand.finger_radius;
+  for (const PlannedGrasp& g : r.grasps) {
+    for (int i = 0; i < g.n; ++i) {
+      const FingerPlacement& f = g.fingers[i];
+      EXPECT_LT(w.surface->squared_distance(f.p_OC), 1e-18);
+      // Independent of FCL: points along each capsule axis keep at least the
+      // finger radius from the surface (CGAL distance) and stay outside.
+      const Vector3d tip = f.p_OC + (radius + w.hand.clearance) * f.normal_O;
+      for (int k = 0; k <= 20; ++k) {
+        const Vector3d q = tip + (w.hand.finger_length * k / 20.0) * f.approach_O;
+        EXPECT_GE(std::sqrt(w.surface->squared_distance(q)), radius - 1e-6) << "grasp " << g.candidate;
+        EXPECT_FALSE(w.surface->contains(q));
+      }
+    }
+    EXPECT_TRUE(g.forces.feasible);
+    EXPECT_GE(g.score, 0.0);
+    EXPECT_LE(g.score, 1.0);
+  }
+  for (size_t g = 1; g < r.grasps.size(); ++g) EXPECT_GE(r.grasps[g - 1].score, r.grasps[g].score);
+}
+
+TEST(Planner, SymmetricStrategyBeatsTheRandomBaseline) {
+  World w(testing::make_prism(48, 0.03, 0.1), hand_preset("three-finger"));
+  const Wrench load = weight_at(0.3, Vector3d::Zero());
+  PlanOptions random_only = options(3, 300, 2), symmetric_only = options(3, 300, 2);
+  random_only.sampler.strategies = {Strategy::kRandom};
+  symmetric_only.sampler.strategies = {Strategy::kSymmetric};
+  const PlanResult a = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), random_only);
+  const PlanResult b = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), symmetric_only);
+  ASSERT_FALSE(b.grasps.empty());
+  EXPECT_GT(b.stats.holding, a.stats.holding);
+  if (!a.grasps.empty()) {
+    EXPECT_GT(b.grasps[0].score, a.grasps[0].score);
+  }
+  EXPECT_LT(b.grasps[0].terms.axis_offset, 0.05);
+  EXPECT_LT(b.grasps[0].terms.normal_concurrency_deg, 5.0);
+}
+
+TEST(Planner, TwoFingersUseLinesThatCarryTheLoad) {
+  World w(testing::make_prism(48, 0.025, 0.08), hand_preset("parallel-jaw"));
+  PlanOptions o = options(2, 300, 2);
+  const PlanResult r = plan_grasps(*w.surface, *w.reach, weight_at(0.2, Vector3d::Zero()),
+                                   Vector3d::Zero(), o);
+  ASSERT_FALSE(r.grasps.empty());
+  EXPECT_GT(r.stats.sampler.made[static_cast<int>(Strategy::kAntipodal)], 0);
+  EXPECT_NE(r.grasps[0].strategy, Strategy::kRandom);
+  EXPECT_TRUE(holds(r.grasps[0].terms));
+}
+
+// The paper's example (a) from a mesh: a hex nut under a twisting load gives
+// three contacts on its flats, centred on the axis, normals concurrent, and the
+// paper's forces (NOTES.md: equilibrating 13.33 N in-plane, 3.33 N along z;
+// interaction 54.97 N; tan(phi) = mu = 0.25).
+TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
+  // NOTES.md: the contacts sit 25 mm from the centre at the flats' centres, so the
+  // flats are 25 mm out (the apothem) and the corners 25 / cos(30 deg) mm.
+  World w(testing::make_prism(6, 0.025 / std::cos(M_PI / 6), 0.01), hand_preset("three-finger"));
+  Wrench twist;
+  twist.force_O = Vector3d(0, 0, 10);
+  twist.p_OP = Vector3d::Zero();
+  twist.couple_O = Vector3d(0, 0, 1);
+  PlanOptions o = options(3, 900, 2);
+  o.sampler.mu = 0.25;
+  o.safety_factor = 1.0;  // the paper's own numbers
+  // The paper's heuristic alone: concurrent normals and a grip centred on the axis.
+  // (The default weights also reward friction margin, and on a hexagon they
+  // prefer contacts off the flats' centres whose tilted normals resist the twist.)
+  o.weights = HeuristicWeights{1.0, 1.0, 0.0, 0.0, 0.0};
+  const PlanResult r = plan_grasps(*w.surface, *w.reach, twist, Vector3d::Zero(), o);
+  ASSERT_FALSE(r.grasps.empty());
+  const PlannedGrasp& best = r.grasps[0];
+  EXPECT_TRUE(holds(best.terms)) << best.terms;
+  EXPECT_LT(best.terms.normal_concurrency_deg, 1.0) << best.terms;
+  EXPECT_LT(best.terms.axis_offset, 0.01) << best.terms;
+  for (int i = 0; i < 3; ++i) {
+    const Vector3d& p = best.fingers[i].p_OC;
+    // On a flat, 25 mm out, near its centre.
+    EXPECT_NEAR(p.head<2>().dot(best.fingers[i].normal_O.head<2>()), 0.025, 1e-9);
+    EXPECT_NEAR(p.head<2>().norm(), 0.025, 2e-4);
+    const ContactForces& c = best.forces.contacts[i];
+    EXPECT_NEAR(c.equilibrating_force_O.head<2>().norm(), 13.333, 0.4);
+    EXPECT_NEAR(c.equilibrating_force_O.z(), 3.333, 0.05);
+    EXPECT_NEAR(c.interaction_magnitude, 54.97, 0.03 * 54.97);
+    EXPECT_NEAR(c.tan_phi_predicted, 0.25, 1e-6);
+    EXPECT_NEAR(c.tan_phi_actual, 0.25, 0.01);
+  }
+}
+
+}  // namespace
+}  // namespace grasp
+
+namespace grasp {
+namespace {
+
+// A mesh over 20k triangles gets two BVH halves built on two threads; the
+// decisions must be those of the same checks built on one thread, and right.
+TEST(Planner, SplitCollisionTreesDecideLikeOneThreadBuilds) {
+  TriangleMesh mesh = testing::make_prism(6000, 0.03, 0.1);  // 24000 triangles
+  check_and_orient(&mesh);
+  const HandModel hand = hand_preset("three-finger");
+  const Reachability two(mesh, hand, 0), one(mesh, hand, 1);
+  std::mt19937_64 rng(11);
+  int hits = 0;
+  for (int t = 0; t < 300; ++t) {
+    std::array<FingerPlacement, 3> f;
+    for (int i = 0; i < 3; ++i) {
+      const double a = 2 * M_PI * uniform01(rng), z = 0.08 * (uniform01(rng) - 0.5);
+      f[i].normal_O = Vector3d(std::cos(a), std::sin(a), 0);
+      f[i].p_OC = Vector3d(0.03 * std::cos(a), 0.03 * std::sin(a), z);
+      // Half the fingers lean back into the object.
+      f[i].approach_O = uniform01(rng) < 0.5 ? f[i].normal_O
+                                             : Vector3d(-0.5 * f[i].normal_O + Vector3d(0, 0, 0.5)).normalized();
+    }
+    const Rejection a = two.check(f.data(), 3, Vector3d::UnitZ());
+    ASSERT_EQ(a, one.check(f.data(), 3, Vector3d::UnitZ())) << "trial " << t;
+    hits += a == Rejection::kFingerHitsObject;
+  }
+  EXPECT_GT(hits, 50);
+  EXPECT_LT(hits, 300);
+}
+
+}  // namespace
+}  // namespace grasp

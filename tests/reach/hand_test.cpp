@@ -1,0 +1,605 @@
+// Hand model (presets, JSON) and reachability (FCL) tests on analytic shapes.
+
+#include "grasp/reach/hand.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+namespace grasp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// ---------------------------------------------------------------------------
+// Meshes.
+
+/// UV sphere about the origin: `slices` around z, `stacks` from pole to pole
+/// (even, so the equator is a vertex ring). Vertices lie on the sphere, so the
+/// mesh is inscribed: its surface is at most R (1 - cos(pi/slices) cos(pi/(2 stacks)))
+/// inside the true sphere. 2 * slices * (stacks - 1) triangles.
+TriangleMesh uv_sphere(double R, int slices = 32, int stacks = 32) {
+  TriangleMesh m;
+  m.vertices.emplace_back(0.0, 0.0, R);
+  for (int k = 1; k < stacks; ++k) {
+    const double th = kPi * k / stacks;
+    for (int j = 0; j < slices; ++j) {
+      const double ph = 2.0 * kPi * j / slices;
+      m.vertices.emplace_back(R * std::sin(th) * std::cos(ph), R * std::sin(th) * std::sin(ph),
+                              R * std::cos(th));
+    }
+  }
+  m.vertices.emplace_back(0.0, 0.0, -R);
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  auto v = [&](int k, int j) { return 1 + (k - 1) * slices + (j % slices); };
+  for (int j = 0; j < slices; ++j) m.triangles.push_back({0, v(1, j), v(1, j + 1)});
+  for (int k = 1; k < stacks - 1; ++k)
+    for (int j = 0; j < slices; ++j) {
+      m.triangles.push_back({v(k, j), v(k + 1, j), v(k + 1, j + 1)});
+      m.triangles.push_back({v(k, j), v(k + 1, j + 1), v(k, j + 1)});
+    }
+  for (int j = 0; j < slices; ++j)
+    m.triangles.push_back({south, v(stacks - 1, j + 1), v(stacks - 1, j)});
+  return m;
+}
+
+/// Axis-aligned box about the origin with the given full extents, outward CCW faces.
+TriangleMesh box(double sx, double sy, double sz) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back((i & 1 ? 0.5 : -0.5) * sx, (i & 2 ? 0.5 : -0.5) * sy,
+                            (i & 4 ? 0.5 : -0.5) * sz);
+  // Each face as a quad a,b,c,d counter-clockwise seen from outside.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6},   // -z, +z
+                           {0, 1, 5, 4}, {2, 6, 7, 3},   // -y, +y
+                           {0, 4, 6, 2}, {1, 3, 7, 5}};  // -x, +x
+  for (const auto& q : quads) {
+    m.triangles.push_back({q[0], q[1], q[2]});
+    m.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return m;
+}
+
+double signed_volume(const TriangleMesh& m) {
+  double v = 0.0;
+  for (const auto& t : m.triangles)
+    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
+  return v;
+}
+
+// ---------------------------------------------------------------------------
+// Hands and placements.
+
+HandModel test_hand(bool palm = false) {
+  HandModel h;
+  h.name = "test";
+  h.min_fingers = 2;
+  h.max_fingers = 5;
+  h.finger_radius = 0.008;
+  h.finger_length = 0.08;
+  h.aperture = 0.15;
+  h.clearance = 0.0005;
+  h.has_palm = palm;
+  return h;
+}
+
+Eigen::Vector3d equator(double deg) {
+  const double a = deg * kPi / 180.0;
+  return {std::cos(a), std::sin(a), 0.0};
+}
+
+/// A contact on the sphere of radius R at direction d, with approach = normal.
+FingerPlacement on_sphere(double R, const Eigen::Vector3d& d) {
+  FingerPlacement f;
+  f.normal_O = d.normalized();
+  f.p_OC = R * f.normal_O;
+  f.approach_O = f.normal_O;
+  return f;
+}
+
+std::vector<FingerPlacement> equator_grasp(double R) {
+  return {on_sphere(R, equator(0)), on_sphere(R, equator(120)), on_sphere(R, equator(240))};
+}
+
+FingerPlacement on_face(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                        const Eigen::Vector3d& a) {
+  FingerPlacement f;
+  f.p_OC = p;
+  f.normal_O = n;
+  f.approach_O = a.normalized();
+  return f;
+}
+
+Rejection check(const Reachability& r, const std::vector<FingerPlacement>& f,
+                const Eigen::Vector3d& palm_axis = Eigen::Vector3d::UnitZ()) {
+  return r.check(f.data(), static_cast<int>(f.size()), palm_axis);
+}
+
+double clearance(const Reachability& r, const std::vector<FingerPlacement>& f) {
+  return r.finger_clearance(f.data(), static_cast<int>(f.size()));
+}
+
+// Readable failures: EXPECT_EQ prints the rejection's name.
+std::string S(Rejection r) { return to_string(r); }
+
+constexpr double kR = 0.04;  // sphere radius
+constexpr int kSlices = 32, kStacks = 32;
+/// How far the UV sphere's facets lie inside the true sphere, at most.
+const double kFacetDepth = kR * (1.0 - std::cos(kPi / kSlices) * std::cos(kPi / (2 * kStacks)));
+
+// ---------------------------------------------------------------------------
+// Meshes used below are what they claim.
+
+TEST(ReachabilityMeshes, SphereAndBoxAreClosedOutwardShapes) {
+  const TriangleMesh s = uv_sphere(kR, kSlices, kStacks);
+  EXPECT_EQ(s.triangles.size(), 1984u);
+  const double ideal = 4.0 / 3.0 * kPi * kR * kR * kR;
+  EXPECT_GT(signed_volume(s), 0.97 * ideal);
+  EXPECT_LT(signed_volume(s), ideal);
+  EXPECT_NEAR(signed_volume(box(0.06, 0.04, 0.1)), 0.06 * 0.04 * 0.1, 1e-15);
+  EXPECT_LT(kFacetDepth, 5e-4);
+}
+
+// ---------------------------------------------------------------------------
+// Sphere.
+
+class ReachabilitySphere : public ::testing::Test {
+ protected:
+  TriangleMesh mesh_ = uv_sphere(kR, kSlices, kStacks);
+  HandModel hand_ = test_hand(false);
+};
+
+TEST_F(ReachabilitySphere, EquatorGraspWithRadialFingersIsReachable) {
+  const Reachability r(mesh_, hand_);
+  EXPECT_EQ(S(check(r, equator_grasp(kR))), "none");
+}
+
+TEST_F(ReachabilitySphere, FingerClearanceOfEquatorGraspIsTheClearance) {
+  const Reachability r(mesh_, hand_);
+  const double c = clearance(r, equator_grasp(kR));
+  // The tip sphere is clearance off the true sphere; the mesh is inscribed, so the
+  // distance to it is in [clearance, clearance + facet depth].
+  EXPECT_GE(c, hand_.clearance - 1e-6);
+  EXPECT_LE(c, hand_.clearance + kFacetDepth + 1e-6);
+  EXPECT_NEAR(c, hand_.clearance, 1e-3);
+}
+
+TEST_F(ReachabilitySphere, FingerPointingBackIntoTheObjectHitsIt) {
+  const Reachability r(mesh_, hand_);
+  auto f = equator_grasp(kR);
+  // approach = -normal rotated 30 deg about z: into the sphere.
+  f[1].approach_O = Eigen::AngleAxisd(kPi / 6, Eigen::Vector3d::UnitZ()) * (-f[1].normal_O);
+  EXPECT_EQ(S(check(r, f)), "finger_hits_object");
+  EXPECT_EQ(clearance(r, f), 0.0);
+}
+
+TEST_F(ReachabilitySphere, TangentFingerIsClearAndOneTiltedPastTangentHits) {
+  const Reachability r(mesh_, hand_);
+  auto f = equator_grasp(kR);
+  // Along +z (tangent at the equator): the axis stays R + r + clearance from the
+  // sphere's centre for z >= 0, so the capsule clears the sphere by `clearance`.
+  f[0].approach_O = Eigen::Vector3d::UnitZ();
+  EXPECT_EQ(S(check(r, f)), "none");
+  EXPECT_GE(clearance(r, f), hand_.clearance - 1e-6);
+  EXPECT_LE(clearance(r, f), hand_.clearance + kFacetDepth + 1e-6);
+  // 120 deg from the normal: the axis passes |c| sin(120 deg) = 0.042 m from the
+  // centre, less than R + r = 0.048 m, 6 mm deep.
+  f[0].approach_O = -0.5 * f[0].normal_O + std::sqrt(0.75) * Eigen::Vector3d::UnitZ();
+  EXPECT_EQ(S(check(r, f)), "finger_hits_object");
+}
+
+TEST_F(ReachabilitySphere, ContactsFartherApartThanTheApertureAreOutOfSpan) {
+  const TriangleMesh big = uv_sphere(0.1, kSlices, kStacks);
+  const std::vector<FingerPlacement> f = {on_sphere(0.1, equator(0)), on_sphere(0.1, equator(180))};
+  ASSERT_NEAR((f[0].p_OC - f[1].p_OC).norm(), 0.2, 1e-12);
+  EXPECT_EQ(S(check(Reachability(big, hand_), f)), "out_of_span");  // aperture 0.15
+  HandModel wide = hand_;
+  wide.aperture = 0.25;
+  EXPECT_EQ(S(check(Reachability(big, wide), f)), "none");
+  // Span comes first: a finger that would also hit the object still reports the span.
+  auto g = f;
+  g[0].approach_O = -g[0].normal_O;
+  EXPECT_EQ(S(check(Reachability(big, hand_), g)), "out_of_span");
+}
+
+TEST_F(ReachabilitySphere, CrossingTangentFingersCollide) {
+  const Reachability r(mesh_, hand_);
+  std::vector<FingerPlacement> f = {on_sphere(kR, equator(0)), on_sphere(kR, equator(90))};
+  // Finger 0 runs along +y from (0.0485, 0, 0), finger 1 along +x from (0, 0.0485, 0):
+  // their axes cross at (0.0485, 0.0485, 0); both clear the sphere.
+  f[0].approach_O = Eigen::Vector3d::UnitY();
+  f[1].approach_O = Eigen::Vector3d::UnitX();
+  EXPECT_EQ(S(check(r, f)), "fingers_collide");
+  EXPECT_GE(clearance(r, f), hand_.clearance - 1e-6);
+}
+
+TEST_F(ReachabilitySphere, PalmHitsTheObjectWhenCloseAndClearsItWhenFar) {
+  HandModel h = test_hand(true);
+  h.palm_radius = 0.04;
+  h.palm_thickness = 0.01;
+  const auto f = equator_grasp(kR);  // centroid at the sphere's centre
+  auto with_offset = [&](double offset) {
+    h.palm_offset = offset;
+    return S(check(Reachability(mesh_, h), f, Eigen::Vector3d::UnitZ()));
+  };
+  // The disc's lower face is at offset - 0.005; the mesh's top is the pole at z = R,
+  // its first ring at R cos(pi/32) = 0.03981.
+  EXPECT_EQ(with_offset(0.03), "palm_hits_object");
+  EXPECT_EQ(with_offset(0.0445), "palm_hits_object");  // lower face at 0.0395
+  EXPECT_EQ(with_offset(0.0455), "none");              // lower face at 0.0405
+  EXPECT_EQ(with_offset(0.06), "none");
+  // The palm axis sets the direction: along +x the palm at 0.06 is also clear,
+  // at 0.03 it hits.
+  h.palm_offset = 0.03;
+  EXPECT_EQ(S(check(Reachability(mesh_, h), f, Eigen::Vector3d::UnitX())), "palm_hits_object");
+}
+
+TEST_F(ReachabilitySphere, PalmWhollyInsideTheObjectHitsIt) {
+  // A disc of radius 1 cm at the centre touches no triangle: FCL alone says clear.
+  HandModel h = test_hand(true);
+  h.palm_radius = 0.01;
+  h.palm_offset = 0.001;
+  EXPECT_EQ(S(check(Reachability(mesh_, h), equator_grasp(kR))), "palm_hits_object");
+}
+
+TEST_F(ReachabilitySphere, ChecksAreThreadSafeAndDeterministic) {
+  const Reachability r(mesh_, test_hand(true));
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> N;
+  auto dir = [&] { return Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized(); };
+  std::vector<std::vector<FingerPlacement>> grasps;
+  for (int k = 0; k < 400; ++k) {
+    std::vector<FingerPlacement> g(3);
+    for (auto& f : g) {
+      f = on_sphere(kR, dir());
+      f.approach_O = (f.normal_O + 1.5 * dir()).normalized();
+    }
+    grasps.push_back(g);
+  }
+  std::vector<Rejection> serial;
+  for (const auto& g : grasps) serial.push_back(check(r, g));
+  int counts[kRejectionCount] = {};
+  for (Rejection x : serial) ++counts[static_cast<int>(x)];
+  EXPECT_GT(counts[static_cast<int>(Rejection::kNone)], 0);
+  EXPECT_GT(counts[static_cast<int>(Rejection::kFingerHitsObject)], 0);
+
+  std::vector<std::vector<Rejection>> out(4, std::vector<Rejection>(grasps.size()));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int rep = 0; rep < 3; ++rep)
+        for (std::size_t k = 0; k < grasps.size(); ++k) out[t][k] = check(r, grasps[k]);
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(out[t], serial) << "thread " << t;
+}
+
+TEST_F(ReachabilitySphere, RandomFingersAgreeWithTheAnalyticSphere) {
+  // For a finger with tip centre c and axis c + t L a (t in [0, 1]), the capsule's
+  // distance to the true sphere is margin = dist(origin, segment) - r - R; the
+  // inscribed mesh is between 0 and kFacetDepth farther. FCL must agree outside that band.
+  const Reachability r(mesh_, hand_);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> N;
+  auto dir = [&] { return Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized(); };
+  const double rad = hand_.finger_radius, L = hand_.finger_length;
+  int hit = 0, clear = 0;
+  for (int k = 0; k < 500; ++k) {
+    FingerPlacement f = on_sphere(kR, dir());
+    f.approach_O = dir();
+    const Eigen::Vector3d c = f.p_OC + (rad + hand_.clearance) * f.normal_O;
+    const double t = std::clamp(-c.dot(f.approach_O) / L, 0.0, 1.0);
+    const double margin = (c + t * L * f.approach_O).norm() - rad - kR;
+    // A second finger, radial at the antipode: clear of the object.
+    const FingerPlacement other = on_sphere(kR, -f.normal_O);
+    const Rejection got = check(r, {f, other});
+    const double d = r.finger_clearance(&f, 1);
+    SCOPED_TRACE("placement " + std::to_string(k) + ", analytic margin " + std::to_string(margin));
+    if (margin > 1e-6) {
+      ++clear;
+      EXPECT_NE(S(got), "finger_hits_object");
+      EXPECT_GE(d, margin - 1e-6);
+      EXPECT_LE(d, margin + kFacetDepth + 1e-6);
+    } else if (margin < -kFacetDepth - 1e-6) {
+      ++hit;
+      EXPECT_EQ(S(got), "finger_hits_object");
+      EXPECT_EQ(d, 0.0);
+    }
+  }
+  EXPECT_GT(hit, 100);
+  EXPECT_GT(clear, 100);
+}
+
+TEST_F(ReachabilitySphere, RejectsBadArguments) {
+  const Reachability r(mesh_, hand_);
+  const auto f = equator_grasp(kR);
+  EXPECT_THROW(r.check(f.data(), 1, Eigen::Vector3d::UnitZ()), std::invalid_argument);
+  EXPECT_THROW(r.check(nullptr, 3, Eigen::Vector3d::UnitZ()), std::invalid_argument);
+  std::vector<FingerPlacement> six(6, f[0]);
+  EXPECT_THROW(check(r, six), std::invalid_argument);
+  auto g = f;
+  g[0].approach_O = Eigen::Vector3d::Zero();
+  EXPECT_THROW(check(r, g), std::invalid_argument);
+  EXPECT_THROW(r.finger_clearance(f.data(), 0), std::invalid_argument);
+  EXPECT_THROW(Reachability(TriangleMesh{}, hand_), std::invalid_argument);
+  TriangleMesh bad = mesh_;
+  bad.triangles[0][1] = 100000;
+  EXPECT_THROW(Reachability(bad, hand_), std::invalid_argument);
+  HandModel bad_hand = hand_;
+  bad_hand.finger_radius = 0.0;
+  EXPECT_THROW(Reachability(mesh_, bad_hand), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------
+// Box 0.06 x 0.04 x 0.1 about the origin: top face at z = 0.05.
+
+class ReachabilityBox : public ::testing::Test {
+ protected:
+  TriangleMesh mesh_ = box(0.06, 0.04, 0.1);
+  HandModel hand_ = test_hand(false);
+  const Eigen::Vector3d z_ = Eigen::Vector3d::UnitZ();
+  FingerPlacement bottom_ = on_face({0, 0, -0.05}, -z_, -z_);  // a clear second finger
+};
+
+TEST_F(ReachabilityBox, FingerNormalToTheTopFaceIsClearByTheClearance) {
+  const Reachability r(mesh_, hand_);
+  const std::vector<FingerPlacement> f = {on_face({0, 0, 0.05}, z_, z_), bottom_};
+  EXPECT_EQ(S(check(r, f)), "none");
+  EXPECT_NEAR(clearance(r, f), hand_.clearance, 1e-6);
+}
+
+TEST_F(ReachabilityBox, FingerLyingAlongTheTopFaceIsClearAndTiltedIntoItHits) {
+  const Reachability r(mesh_, hand_);
+  // Approach +x, tangent to the face: the capsule's underside runs at z = 0.05 +
+  // clearance over the face and past its edge at x = 0.03, `clearance` above it.
+  std::vector<FingerPlacement> f = {on_face({0, 0, 0.05}, z_, Eigen::Vector3d::UnitX()), bottom_};
+  EXPECT_EQ(S(check(r, f)), "none");
+  EXPECT_NEAR(clearance(r, f), hand_.clearance, 1e-6);
+  // Tilted 5 deg down into the face: the axis drops by the clearance after 5.7 mm,
+  // well inside the face.
+  const double a = 5.0 * kPi / 180.0;
+  f[0].approach_O = Eigen::Vector3d(std::cos(a), 0.0, -std::sin(a));
+  EXPECT_EQ(S(check(r, f)), "finger_hits_object");
+  EXPECT_EQ(clearance(r, f), 0.0);
+  // Tilted 5 deg up: clear again, still by the clearance at the tip.
+  f[0].approach_O = Eigen::Vector3d(std::cos(a), 0.0, std::sin(a));
+  EXPECT_EQ(S(check(r, f)), "none");
+  EXPECT_NEAR(clearance(r, f), hand_.clearance, 1e-6);
+}
+
+TEST_F(ReachabilityBox, ParallelFingersOneMillimetreApartCollide) {
+  const Reachability r(mesh_, hand_);
+  std::vector<FingerPlacement> f = {on_face({-0.0005, 0, 0.05}, z_, z_),
+                                    on_face({0.0005, 0, 0.05}, z_, z_)};
+  EXPECT_EQ(S(check(r, f)), "fingers_collide");
+  // Axes 2 r + 1 mm apart: clear.
+  f[0].p_OC.x() = -0.0085;
+  f[1].p_OC.x() = 0.0085;
+  EXPECT_EQ(S(check(r, f)), "none");
+  // 2 r - 1 mm apart: collide.
+  f[0].p_OC.x() = -0.0075;
+  f[1].p_OC.x() = 0.0075;
+  EXPECT_EQ(S(check(r, f)), "fingers_collide");
+}
+
+TEST_F(ReachabilityBox, FingerOnASideFacePointingUpAlongItIsClear) {
+  const Reachability r(mesh_, hand_);
+  // Contact on the +x face, approach +z: the capsule runs parallel to the face, past
+  // the top edge, `clearance` from the face.
+  const std::vector<FingerPlacement> f = {on_face({0.03, 0, 0}, Eigen::Vector3d::UnitX(), z_),
+                                          on_face({-0.03, 0, 0}, -Eigen::Vector3d::UnitX(), z_)};
+  EXPECT_EQ(S(check(r, f)), "none");
+  EXPECT_NEAR(clearance(r, f), hand_.clearance, 1e-6);
+}
+
+// ---------------------------------------------------------------------------
+// A concave corner: an open mesh of a floor (z = 0, x in [0, 0.1]) and a wall
+// (x = 0, z in [0, 0.1]).
+
+TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
+  TriangleMesh m;
+  m.vertices = {{0, -0.1, 0},   {0.1, -0.1, 0}, {0.1, 0.1, 0},
+                {0, 0.1, 0},    {0, -0.1, 0.1}, {0, 0.1, 0.1}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 5}, {0, 5, 4}};
+  const Reachability r(m, test_hand(false));
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  std::vector<FingerPlacement> f = {on_face({0.005, 0, 0}, z, z), on_face({0.06, 0.05, 0}, z, z)};
+  EXPECT_EQ(S(check(r, f)), "finger_hits_object");  // capsule reaches x = -0.003
+  f[0].p_OC.x() = 0.0095;                           // capsule reaches x = 0.0015
+  EXPECT_EQ(S(check(r, f)), "none");
+  EXPECT_NEAR(clearance(r, f), 0.0005, 1e-6);       // the floor, not the wall (1.5 mm)
+  // The same finger leaning towards the wall at 45 deg reaches it.
+  f[0].approach_O = Eigen::Vector3d(-1, 0, 1).normalized();
+  EXPECT_EQ(S(check(r, f)), "finger_hits_object");
+  // Leaning away from it, still clear.
+  f[0].approach_O = Eigen::Vector3d(1, 0, 1).normalized();
+  EXPECT_EQ(S(check(r, f)), "none");
+}
+
+// ---------------------------------------------------------------------------
+// Hand presets and JSON.
+
+void expect_same_hand(const HandModel& a, const HandModel& b, const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.min_fingers, b.min_fingers);
+  EXPECT_EQ(a.max_fingers, b.max_fingers);
+  EXPECT_EQ(a.finger_radius, b.finger_radius);
+  EXPECT_EQ(a.finger_length, b.finger_length);
+  EXPECT_EQ(a.aperture, b.aperture);
+  EXPECT_EQ(a.clearance, b.clearance);
+  EXPECT_EQ(a.has_palm, b.has_palm);
+  EXPECT_EQ(a.palm_radius, b.palm_radius);
+  EXPECT_EQ(a.palm_thickness, b.palm_thickness);
+  EXPECT_EQ(a.palm_offset, b.palm_offset);
+}
+
+TEST(HandPresets, HaveTheDocumentedValues) {
+  const HandModel t = hand_preset("three-finger");
+  EXPECT_EQ(t.min_fingers, 3);
+  EXPECT_EQ(t.max_fingers, 5);
+  EXPECT_EQ(t.finger_radius, 0.008);
+  EXPECT_EQ(t.finger_length, 0.08);
+  EXPECT_EQ(t.aperture, 0.15);
+  EXPECT_TRUE(t.has_palm);
+  EXPECT_EQ(t.palm_radius, 0.04);
+  EXPECT_EQ(t.palm_thickness, 0.01);
+  EXPECT_EQ(t.palm_offset, 0.11);
+  const HandModel p = hand_preset("parallel-jaw");
+  EXPECT_EQ(p.min_fingers, 2);
+  EXPECT_EQ(p.max_fingers, 2);
+  EXPECT_EQ(p.finger_radius, 0.006);
+  EXPECT_EQ(p.finger_length, 0.05);
+  EXPECT_EQ(p.aperture, 0.085);
+  EXPECT_TRUE(p.has_palm);
+  EXPECT_EQ(p.palm_radius, 0.03);
+  EXPECT_EQ(p.palm_thickness, 0.01);
+  EXPECT_EQ(p.palm_offset, 0.07);
+  for (const std::string& n : hand_preset_names()) {
+    const HandModel h = hand_preset(n);
+    EXPECT_EQ(h.name, n);
+    EXPECT_NO_THROW(validate_hand(h, n));
+    // The palm's lower face lies beyond the finger bases when the fingers point
+    // along the palm axis.
+    EXPECT_GT(h.palm_offset - h.palm_thickness / 2, h.finger_radius + h.clearance + h.finger_length)
+        << n;
+  }
+  EXPECT_THROW(hand_preset("four-finger"), std::invalid_argument);
+}
+
+TEST(HandJson, PresetsRoundTripThroughTheFilesInHands) {
+#ifndef GRASP_SOURCE_DIR
+  GTEST_SKIP() << "GRASP_SOURCE_DIR is not defined";
+#else
+  const std::filesystem::path dir = std::filesystem::path(GRASP_SOURCE_DIR) / "hands";
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
+  for (const std::string& n : hand_preset_names()) {
+    const std::filesystem::path file = dir / (n + ".json");
+    ASSERT_TRUE(std::filesystem::is_regular_file(file)) << file;
+    expect_same_hand(load_hand(file.string()), hand_preset(n), file.string());
+  }
+  // And every file there is a preset of its stem's name.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    ++files;
+    const std::string stem = e.path().stem().string();
+    HandModel preset;
+    ASSERT_NO_THROW(preset = hand_preset(stem)) << e.path() << " is not a preset";
+    expect_same_hand(load_hand(e.path().string()), preset, e.path().string());
+  }
+  EXPECT_EQ(files, static_cast<int>(hand_preset_names().size()));
+#endif
+}
+
+TEST(HandJson, WritesWhatItReads) {
+  for (const std::string& n : hand_preset_names()) {
+    const HandModel h = hand_preset(n);
+    expect_same_hand(parse_hand_json(hand_to_json(h), n), h, n);
+  }
+  HandModel odd = test_hand(true);
+  odd.name = "odd \"quoted\" name";
+  odd.finger_radius = 0.1 + 0.2;  // not a short decimal
+  odd.palm_offset = 1.0 / 3.0;
+  expect_same_hand(parse_hand_json(hand_to_json(odd), "odd"), odd, "odd");
+}
+
+TEST(HandJson, MissingFieldsKeepDefaultsAndUnknownKeysAreIgnored) {
+  const HandModel d;
+  const HandModel h = parse_hand_json(R"({"finger_radius": 0.01, "colour": "red", "x": {}})", "h.json");
+  EXPECT_EQ(h.finger_radius, 0.01);
+  HandModel want = d;
+  want.finger_radius = 0.01;
+  expect_same_hand(h, want, "h.json");
+  expect_same_hand(parse_hand_json("{}", "e.json"), d, "e.json");
+}
+
+void expect_invalid(const std::string& text, const std::string& field) {
+  try {
+    parse_hand_json(text, "h.json");
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("h.json: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(field), std::string::npos) << "wanted '" << field << "' in: " << msg;
+  }
+}
+
+TEST(HandJson, InvalidFieldsAreNamed) {
+  expect_invalid(R"({"finger_radius": -0.01})", "finger_radius: must be a positive");
+  expect_invalid(R"({"finger_radius": 0})", "finger_radius:");
+  expect_invalid(R"({"finger_length": "long"})", "finger_length: must be a number");
+  expect_invalid(R"({"aperture": null})", "aperture: must be a number");
+  expect_invalid(R"({"clearance": 0})", "clearance:");
+  expect_invalid(R"({"clearance": 0.02, "finger_radius": 0.01})", "clearance: must not exceed");
+  expect_invalid(R"({"palm_radius": -1})", "palm_radius:");
+  expect_invalid(R"({"palm_thickness": 0})", "palm_thickness:");
+  expect_invalid(R"({"palm_offset": -0.1})", "palm_offset:");
+  expect_invalid(R"({"min_fingers": 1})", "min_fingers: must be in 2..5");
+  expect_invalid(R"({"min_fingers": 6, "max_fingers": 6})", "min_fingers:");
+  expect_invalid(R"({"min_fingers": 3.5})", "min_fingers: must be an integer");
+  expect_invalid(R"({"min_fingers": 4, "max_fingers": 3})", "max_fingers:");
+  expect_invalid(R"({"max_fingers": 6})", "max_fingers:");
+  expect_invalid(R"({"has_palm": "yes"})", "has_palm: must be true or false");
+  expect_invalid(R"({"name": 3})", "name: must be a string");
+  expect_invalid(R"({"name": ""})", "name:");
+  expect_invalid(R"([1, 2])", "must be a JSON object");
+  expect_invalid(R"({"finger_radius": 0.01,})", "not valid JSON");
+}
+
+TEST(HandJson, LoadHandTakesPresetNamesAndFilePaths) {
+  expect_same_hand(load_hand("parallel-jaw"), hand_preset("parallel-jaw"), "by name");
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("hand_test_" + std::to_string(::getpid()) + ".json");
+  {
+    std::ofstream out(file);
+    out << R"({"name": "mine", "min_fingers": 3, "max_fingers": 3, "aperture": 0.1})";
+  }
+  const HandModel h = load_hand(file.string());
+  EXPECT_EQ(h.name, "mine");
+  EXPECT_EQ(h.min_fingers, 3);
+  EXPECT_EQ(h.aperture, 0.1);
+  {
+    std::ofstream out(file);
+    out << R"({"aperture": -0.1})";
+  }
+  try {
+    load_hand(file.string());
+    ADD_FAILURE() << "accepted a negative aperture";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": aperture:"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(file);
+  try {
+    load_hand("no-such-hand");
+    ADD_FAILURE() << "accepted an unknown hand";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("no-such-hand"), std::string::npos) << msg;
+    for (const std::string& n : hand_preset_names())
+      EXPECT_NE(msg.find(n), std::string::npos) << msg;
+  }
+  EXPECT_THROW(load_hand(std::filesystem::temp_directory_path().string()), std::invalid_argument);
+}
+
+TEST(HandJson, RejectionNames) {
+  EXPECT_STREQ(to_string(Rejection::kNone), "none");
+  EXPECT_STREQ(to_string(Rejection::kOutOfSpan), "out_of_span");
+  EXPECT_STREQ(to_string(Rejection::kFingerHitsObject), "finger_hits_object");
+  EXPECT_STREQ(to_string(Rejection::kFingersCollide), "fingers_collide");
+  EXPECT_STREQ(to_string(Rejection::kPalmHitsObject), "palm_hits_object");
+}
+
+}  // namespace
+}  // namespace grasp
