@@ -21,6 +21,7 @@
 
 #include "grasp/io/atomic_file.hpp"
 #include "grasp/io/json_io.hpp"
+#include "grasp/io/plan_json.hpp"
 
 namespace grasp {
 namespace {
@@ -175,12 +176,11 @@ ordered_json plan_record(const PlanRequest& request, double* elapsed_s) {
   ordered_json rec;
   rec["mesh"] = request.mesh_path;
   try {
-    bool found = false;
-    std::vector<std::string> warnings;
-    ordered_json plan = plan_mesh(request, &found, &warnings);
+    const MeshPlan mesh_plan = plan_mesh(request);
+    ordered_json plan = plan_json(mesh_plan);
     rec["status"] = "ok";
     rec["elapsed_s"] = 0.0;
-    rec["warnings"] = warnings;
+    rec["warnings"] = mesh_plan.warnings;
     rec["mesh_info"] = std::move(plan["mesh"]);
     for (const char* key : {"load", "hand", "settings", "stats", "grasps"}) rec[key] = std::move(plan[key]);
   } catch (const std::exception& e) {

@@ -27,6 +27,8 @@
 #include "grasp/io/json_io.hpp"
 #include "grasp/solve/optimal.hpp"
 #include "grasp/plan/plan_mesh.hpp"
+#include "grasp/io/hand_json.hpp"
+#include "grasp/io/plan_json.hpp"
 
 namespace {
 
@@ -142,6 +144,7 @@ struct PlanArgs {
   std::string interaction{"paper"};
   double mass{-1};
   double scale{-1};
+  std::string hand;
   grasp::PlanRequest request;
 };
 
@@ -212,6 +215,7 @@ void build_request(PlanArgs& args) {
     req.load = grasp::read_load_file(args.load);
     req.load_source = args.load;
   }
+  if (!args.hand.empty()) req.hand = grasp::load_hand(args.hand);
   req.plan.weights = parse_weights(args.weights);
   req.plan.sampler.strategies = parse_strategies(args.strategies);
   req.plan.solve.method = args.method == "II" ? grasp::Method::kII : grasp::Method::kI;
@@ -226,12 +230,10 @@ void build_request(PlanArgs& args) {
 int run_plan(PlanArgs& args) {
   build_request(args);
   const grasp::PlanRequest& req = args.request;
-  bool found = false;
-  std::vector<std::string> warnings;
-  const nlohmann::ordered_json out = grasp::plan_mesh(req, &found, &warnings);
-  for (const std::string& w : warnings) std::cerr << "grasp: warning: " << w << "\n";
-  emit(out, args.output);
-  return found ? kExitOk : kExitNoAnswer;
+  const grasp::MeshPlan plan = grasp::plan_mesh(req);
+  for (const std::string& w : plan.warnings) std::cerr << "grasp: warning: " << w << "\n";
+  emit(grasp::plan_json(plan), args.output);
+  return plan.found() ? kExitOk : kExitNoAnswer;
 }
 
 void add_plan_options(CLI::App* cmd, PlanArgs* a) {
@@ -265,7 +267,7 @@ void add_plan_options(CLI::App* cmd, PlanArgs* a) {
                   "Squeeze for mu/SAFETY, judge slip against mu (1 = the paper exactly)")
       ->check(CLI::Range(1.0, 100.0))
       ->default_str("1.25");
-  cmd->add_option("--hand", r.hand,
+  cmd->add_option("--hand", a->hand,
                   "Hand preset (three-finger, parallel-jaw) or JSON file; default by --fingers");
   cmd->add_option("--top", r.plan.top, "How many grasps to print")
       ->check(CLI::Range(1, 1'000'000))

@@ -217,6 +217,22 @@ SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
   return p;
 }
 
+ordered_json wrench_axis_json(const WrenchAxis& a) {
+  const char* kind = a.kind == WrenchKind::kScrew        ? "screw"
+                     : a.kind == WrenchKind::kPureCouple ? "pure_couple"
+                                                         : "zero";
+  return {{"kind", kind},
+          {"direction", vec_json(a.direction_O)},
+          {"point", vec_json(a.p_OA)},
+          {"pitch", num_json(a.pitch)}};
+}
+
+ordered_json matrix_json(const Eigen::Matrix3d& R) {
+  ordered_json rows = ordered_json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({num_json(R(r, 0)), num_json(R(r, 1)), num_json(R(r, 2))});
+  return rows;
+}
+
 ordered_json to_json(const ForceDistribution& d, const SolveOptions& options) {
   ordered_json out;
   out["solver"] = "kw";
@@ -225,22 +241,7 @@ ordered_json to_json(const ForceDistribution& d, const SolveOptions& options) {
   out["feasible"] = d.feasible;
   if (!d.feasible) out["reason"] = describe(d.reason);
   out["centroid"] = vec_json(d.centroid_O);
-  ordered_json axis;
-  switch (d.axis.kind) {
-    case WrenchKind::kScrew:
-      axis["kind"] = "screw";
-      break;
-    case WrenchKind::kPureCouple:
-      axis["kind"] = "pure_couple";
-      break;
-    case WrenchKind::kZero:
-      axis["kind"] = "zero";
-      break;
-  }
-  axis["direction"] = vec_json(d.axis.direction_O);
-  axis["point"] = vec_json(d.axis.p_OA);
-  axis["pitch"] = num_json(d.axis.pitch);
-  out["wrench_axis"] = axis;
+  out["wrench_axis"] = wrench_axis_json(d.axis);
   out["body_frame"] = {{"x_axis", vec_json(d.R_OB.col(0))},
                        {"y_axis", vec_json(d.R_OB.col(1))},
                        {"z_axis", vec_json(d.R_OB.col(2))},

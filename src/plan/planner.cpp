@@ -1,12 +1,12 @@
 #include "grasp/plan/planner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include <Eigen/Dense>
+
+#include "grasp/common/parallel.hpp"
 
 namespace grasp {
 namespace {
@@ -125,21 +125,7 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
     ev.t_score = seconds_since(t);
   };
 
-  int threads = options.threads > 0 ? options.threads
-                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, static_cast<int>(candidates.size())));
-  stats.threads = threads;
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t c = next++; c < candidates.size(); c = next++) evaluate(c);
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
-    for (auto& th : pool) th.join();
-  }
+  stats.threads = std::max(1, parallel_for(candidates.size(), options.threads, evaluate));
 
   // Gather in candidate order, so the result does not depend on the schedule.
   std::vector<const PlannedGrasp*> ranked;

@@ -1,20 +1,13 @@
-// Hand presets, validation and JSON reading/writing (nlohmann-json).
+// Hand presets and validation. Reading and writing hand files: io/hand_json.
 
 #include "grasp/reach/hand.hpp"
-#include "grasp/io/json_io.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 namespace grasp {
 namespace {
-
-using nlohmann::json;
-using nlohmann::ordered_json;
 
 [[noreturn]] void fail(const std::string& source, const std::string& field,
                        const std::string& what) {
@@ -39,31 +32,6 @@ void require_positive(double x, const std::string& source, const char* field,
   if (!std::isfinite(x) || !(x > 0.0))
     fail(source, field,
          "must be a positive finite length in metres, got " + num(x) + "; use e.g. " + example);
-}
-
-std::string type_of(const json& j) { return j.is_null() ? "null" : j.type_name(); }
-
-double read_double(const json& j, const std::string& source, const char* field) {
-  if (!j.is_number())
-    fail(source, field,
-         "must be a number (metres), got " + type_of(j) + " " + j.dump() + "; write e.g. 0.01");
-  return j.get<double>();
-}
-
-int read_int(const json& j, const std::string& source, const char* field) {
-  if (!j.is_number_integer())
-    fail(source, field,
-         "must be an integer, got " + type_of(j) + " " + j.dump() + "; write e.g. 3");
-  const auto v = j.get<std::int64_t>();
-  if (v < -1000 || v > 1000) fail(source, field, "out of range, got " + j.dump() + "; use 2..5");
-  return static_cast<int>(v);
-}
-
-bool read_bool(const json& j, const std::string& source, const char* field) {
-  if (!j.is_boolean())
-    fail(source, field,
-         "must be true or false, got " + type_of(j) + " " + j.dump() + "; write true or false");
-  return j.get<bool>();
 }
 
 }  // namespace
@@ -121,68 +89,6 @@ void validate_hand(const HandModel& h, const std::string& source) {
   require_positive(h.palm_radius, source, "palm_radius", "0.04");
   require_positive(h.palm_thickness, source, "palm_thickness", "0.01");
   require_positive(h.palm_offset, source, "palm_offset", "0.11");
-}
-
-HandModel parse_hand_json(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::invalid_argument(source + ": not valid JSON (" + e.what() +
-                                "); fix the syntax at that byte");
-  }
-  if (!j.is_object())
-    throw std::invalid_argument(source + ": must be a JSON object {\"name\": ..., "
-                                "\"finger_radius\": ...}, got " + type_of(j));
-  HandModel h;
-  auto get = [&](const char* key) -> const json* {
-    const auto it = j.find(key);
-    return it == j.end() ? nullptr : &*it;
-  };
-  if (const json* v = get("name")) {
-    if (!v->is_string())
-      fail(source, "name", "must be a string, got " + type_of(*v) + " " + v->dump());
-    h.name = v->get<std::string>();
-  }
-  if (const json* v = get("min_fingers")) h.min_fingers = read_int(*v, source, "min_fingers");
-  if (const json* v = get("max_fingers")) h.max_fingers = read_int(*v, source, "max_fingers");
-  if (const json* v = get("finger_radius")) h.finger_radius = read_double(*v, source, "finger_radius");
-  if (const json* v = get("finger_length")) h.finger_length = read_double(*v, source, "finger_length");
-  if (const json* v = get("aperture")) h.aperture = read_double(*v, source, "aperture");
-  if (const json* v = get("clearance")) h.clearance = read_double(*v, source, "clearance");
-  if (const json* v = get("has_palm")) h.has_palm = read_bool(*v, source, "has_palm");
-  if (const json* v = get("palm_radius")) h.palm_radius = read_double(*v, source, "palm_radius");
-  if (const json* v = get("palm_thickness")) h.palm_thickness = read_double(*v, source, "palm_thickness");
-  if (const json* v = get("palm_offset")) h.palm_offset = read_double(*v, source, "palm_offset");
-  validate_hand(h, source);
-  return h;
-}
-
-std::string hand_to_json(const HandModel& h) {
-  ordered_json j;
-  j["name"] = h.name;
-  j["min_fingers"] = h.min_fingers;
-  j["max_fingers"] = h.max_fingers;
-  j["finger_radius"] = h.finger_radius;
-  j["finger_length"] = h.finger_length;
-  j["aperture"] = h.aperture;
-  j["clearance"] = h.clearance;
-  j["has_palm"] = h.has_palm;
-  j["palm_radius"] = h.palm_radius;
-  j["palm_thickness"] = h.palm_thickness;
-  j["palm_offset"] = h.palm_offset;
-  return j.dump(2) + "\n";
-}
-
-HandModel load_hand(const std::string& name_or_path) {
-  for (const std::string& n : hand_preset_names())
-    if (n == name_or_path) return hand_preset(n);
-  std::error_code ec;
-  if (!std::filesystem::exists(name_or_path, ec))
-    throw std::invalid_argument("hand '" + name_or_path +
-                                "': not a preset and no such file; use one of: " + preset_list() +
-                                ", or the path of a hand JSON file");
-  return parse_hand_json(read_text_file(name_or_path), name_or_path);
 }
 
 const char* to_string(Rejection r) {

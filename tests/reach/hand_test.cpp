@@ -1,6 +1,7 @@
 // Hand model (presets, JSON) and reachability (FCL) tests on analytic shapes.
 
 #include "grasp/reach/hand.hpp"
+#include "grasp/io/hand_json.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -51,6 +51,11 @@ nlohmann::ordered_json vec_json(const Eigen::Vector3d& v);
 /// A number, or null when it is not finite (-0 is written as 0).
 nlohmann::ordered_json num_json(double x);
 
+/// A row-major 3x3 matrix as three arrays of three numbers.
+nlohmann::ordered_json matrix_json(const Eigen::Matrix3d& R);
+/// {"kind": "screw"|"pure_couple"|"zero", "direction", "point", "pitch"}.
+nlohmann::ordered_json wrench_axis_json(const WrenchAxis& axis);
+
 /// The fast solver's answer in the documented `grasp solve` output shape.
 nlohmann::ordered_json to_json(const ForceDistribution& d, const SolveOptions& options);
 

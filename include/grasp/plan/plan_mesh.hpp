@@ -1,21 +1,23 @@
 #pragma once
 /// @file
-/// `grasp plan` for one mesh file, end to end: load, check, mass properties, the
-/// load, the hand, planning, and the documented JSON. Shared by `plan` and `batch`.
+/// `grasp plan` for one mesh file, end to end, as a struct: load and check the
+/// mesh, its mass properties, the load, then plan_grasps. No JSON here: the
+/// io stage writes a MeshPlan (io/plan_json.hpp). Shared by `plan`, `batch` and
+/// any program that links the library.
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json_fwd.hpp>
 
-#include "grasp/reach/hand.hpp"
-#include "grasp/mesh/mesh.hpp"
 #include "grasp/plan/planner.hpp"
+#include "grasp/reach/hand.hpp"
 #include "grasp/solve/wrench.hpp"
 
 namespace grasp {
 
+/// What to plan, and how. Every field has the CLI's default.
 struct PlanRequest {
   std::string mesh_path;
   std::string units{"m"};                 ///< m, cm, mm or in (ignored when scale is set)
@@ -27,21 +29,74 @@ struct PlanRequest {
   std::optional<Eigen::Vector3d> com_O;   ///< [m]; required for an open mesh
   std::optional<Wrench> load;             ///< replaces the weight when set
   std::string load_source;                ///< file the load came from, for the output
-  std::string hand{""};                   ///< preset or file; "" = by finger count
+  /// The hand; unset: the "parallel-jaw" preset for 2 fingers, else "three-finger".
+  /// (io/hand_json.hpp's load_hand reads a preset name or a hand file.)
+  std::optional<HandModel> hand;
   PlanOptions plan;
 };
 
+/// The mesh as loaded and checked, in the object frame O.
+struct MeshInfo {
+  std::string file;            ///< as given
+  std::string sha256;          ///< of the file's bytes, lowercase hex
+  std::string format;          ///< assimp's format id, e.g. "obj"
+  std::size_t triangles{0};
+  std::size_t vertices{0};
+  std::string units;           ///< "m", "cm", "mm", "in", or "scale" when a scale was given
+  double scale{kNaN};          ///< metres per file unit
+  Eigen::Vector3d bbox_min_O{kNaN, kNaN, kNaN};  ///< [m]
+  Eigen::Vector3d bbox_max_O{kNaN, kNaN, kNaN};  ///< [m]
+  bool watertight{false};      ///< closed and manifold
+  bool reoriented{false};      ///< the triangles were turned to face outward
+  int components{0};
+  double volume{kNaN};         ///< [m^3]; NaN for an open mesh
+  Eigen::Vector3d center_of_mass_O{kNaN, kNaN, kNaN};  ///< [m]; given by --com for an open mesh
+  std::size_t degenerate_dropped{0};
+};
 
-/// Plans one mesh and returns the `grasp plan` JSON. `found` is set to whether any
-/// grasp survived. Warnings (open mesh, missing materials) go to `warnings`.
-/// @throws std::invalid_argument for bad input (file, units, hand, load...).
-nlohmann::ordered_json plan_mesh(const PlanRequest& request, bool* found,
-                                 std::vector<std::string>* warnings);
+/// The load the fingers apply together, and where it came from.
+struct PlanLoad {
+  Wrench wrench;               ///< on the object, in O
+  bool from_file{false};       ///< a --load file rather than the weight
+  std::string file;            ///< that file, when from_file
+  double mass{kNaN};           ///< [kg]; NaN for a --load
+  Eigen::Vector3d gravity_O{kNaN, kNaN, kNaN};  ///< [m/s^2]; NaN for a --load
+};
+
+/// Wall-clock seconds per stage (sampling, reachability, solve and scoring are
+/// in result.stats, summed over threads).
+struct PlanTimings {
+  double load{0};     ///< reading, checking and orienting the mesh
+  double surface{0};  ///< the CGAL and FCL search structures
+  double total{0};
+};
+
+/// One mesh, planned.
+struct MeshPlan {
+  MeshInfo mesh;
+  PlanLoad load;
+  HandModel hand;
+  PlanOptions settings;        ///< as used (fingers, seed, mu, weights...)
+  PlanResult result;           ///< grasps best first, and the statistics
+  PlanTimings seconds;
+  /// Plain sentences prefixed with the mesh path: an open mesh, assimp's messages.
+  std::vector<std::string> warnings;
+
+  /// Whether any grasp survived (the CLI's exit code 1 when not).
+  bool found() const { return !result.grasps.empty(); }
+};
+
+/// Plans one mesh. The result is the same for every thread count.
+/// @throws InputError or std::invalid_argument for bad input (the mesh file, units,
+///   fingers against the hand, an open mesh without --com and --mass, a zero volume);
+///   FileError when the mesh cannot be read.
+MeshPlan plan_mesh(const PlanRequest& request);
+
+/// The hand used when PlanRequest::hand is unset: "parallel-jaw" for 2 fingers,
+/// else "three-finger".
+HandModel default_hand(int fingers);
 
 /// Metres per unit for "m", "cm", "mm", "in". @throws std::invalid_argument.
 double units_to_metres(const std::string& units);
-
-/// The SHA-256 of a file as lowercase hex. @throws std::invalid_argument.
-std::string sha256_file(const std::string& path);
 
 }  // namespace grasp

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The hand model and the reachability checks of a fingertip placement. FCL lives
-/// behind this interface, in src/reach/reachability.cpp only; the JSON reading (nlohmann)
-/// in src/reach/hand.cpp.
+/// behind this interface, in src/reach/reachability.cpp only. Hand files are read
+/// and written by io/hand_json.hpp.
 ///
 /// Geometry of a placement (all in the object frame O, metres). For finger i with
 /// contact p_i, outward unit normal n_i and unit approach a_i (away from the object):
@@ -27,7 +27,7 @@
 namespace grasp {
 
 /// A hand: n identical capsule fingers, an aperture, and an optional palm disc (see
-/// the file comment for the geometry). JSON field names are these member names.
+/// the file comment for the geometry). Hand files use these member names.
 struct HandModel {
   std::string name{"custom"};
   int min_fingers{2};            ///< 2..5
@@ -60,18 +60,6 @@ std::vector<std::string> hand_preset_names();
 /// 0 < clearance <= finger_radius, a non-empty name).
 /// @throws std::invalid_argument "SOURCE: field: what is wrong, how to fix".
 void validate_hand(const HandModel& hand, const std::string& source);
-/// Reads a hand from JSON text: an object with the field names of HandModel
-/// (snake_case); a missing field keeps its default, unknown keys are ignored, the
-/// result is validated as validate_hand does.
-/// @throws std::invalid_argument "SOURCE: field: what is wrong, how to fix".
-HandModel parse_hand_json(const std::string& text, const std::string& source);
-/// The hand as pretty JSON text that parse_hand_json reads back to the same values.
-std::string hand_to_json(const HandModel& hand);
-/// A preset name, else the path of a JSON file (parse_hand_json with the path as
-/// source). @throws std::invalid_argument (an unknown name that is not a file gets a
-/// message listing the presets).
-HandModel load_hand(const std::string& name_or_path);
-
 /// Why a placement was rejected.
 enum class Rejection {
   kNone,

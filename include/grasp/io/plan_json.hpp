@@ -1,0 +1,16 @@
+#pragma once
+/// @file
+/// The `grasp plan` JSON document (schema/plan.schema.json) from a MeshPlan.
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "grasp/plan/plan_mesh.hpp"
+
+namespace grasp {
+
+/// The document `grasp plan` prints: mesh, load, hand, settings, stats, grasps.
+nlohmann::ordered_json plan_json(const MeshPlan& plan);
+
+}  // namespace grasp

@@ -1,0 +1,149 @@
+#include "grasp/io/plan_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "grasp/io/hand_json.hpp"
+#include "grasp/io/json_io.hpp"
+
+namespace grasp {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json mesh_json(const MeshInfo& m) {
+  return {{"file", m.file},
+          {"sha256", m.sha256},
+          {"format", m.format},
+          {"triangles", m.triangles},
+          {"vertices", m.vertices},
+          {"units", m.units},
+          {"scale", m.scale},
+          {"bbox", {{"min", vec_json(m.bbox_min_O)}, {"max", vec_json(m.bbox_max_O)}}},
+          {"watertight", m.watertight},
+          {"reoriented", m.reoriented},
+          {"components", m.components},
+          {"volume", m.watertight ? num_json(m.volume) : ordered_json(nullptr)},
+          {"center_of_mass", vec_json(m.center_of_mass_O)},
+          {"degenerate_dropped", m.degenerate_dropped}};
+}
+
+ordered_json load_json(const PlanLoad& l) {
+  ordered_json j = {{"force", vec_json(l.wrench.force_O)},
+                    {"point", vec_json(l.wrench.p_OP)},
+                    {"couple", vec_json(l.wrench.couple_O)},
+                    {"source", l.from_file ? "file" : "weight"},
+                    {"mass", num_json(l.mass)},
+                    {"gravity", l.from_file ? ordered_json(nullptr) : vec_json(l.gravity_O)}};
+  if (l.from_file) j["file"] = l.file;
+  return j;
+}
+
+ordered_json settings_json(const PlanOptions& o) {
+  ordered_json strategies = ordered_json::array();
+  for (Strategy s : o.sampler.strategies) strategies.push_back(to_string(s));
+  const HeuristicWeights& w = o.weights;
+  return {{"seed", o.sampler.seed},
+          {"fingers", o.sampler.fingers},
+          {"candidates", o.sampler.candidates},
+          {"strategies", strategies},
+          {"mu", o.sampler.mu},
+          {"safety_factor", o.safety_factor},
+          {"top", o.top},
+          {"method", to_string(o.solve.method)},
+          {"interaction", to_string(o.solve.interaction)},
+          {"weights",
+           {{"concurrency", w.concurrency},
+            {"axis", w.axis},
+            {"friction", w.friction},
+            {"force", w.force},
+            {"isotropy", w.isotropy}}}};
+}
+
+ordered_json stats_json(const MeshPlan& plan) {
+  const PlanStats& st = plan.result.stats;
+  ordered_json made;
+  for (Strategy s : {Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric})
+    made[to_string(s)] = st.sampler.made[static_cast<int>(s)];
+  ordered_json rejected;
+  for (int r = 1; r < kRejectionCount; ++r) rejected[to_string(static_cast<Rejection>(r))] = st.rejected[r];
+  rejected["infeasible"] = st.infeasible;
+  ordered_json j = {{"candidates", st.candidates},
+                    {"made", made},
+                    {"sampling_misses",
+                     {{"antipodal_outside_cone", st.sampler.antipodal_outside_cone},
+                      {"ray_missed", st.sampler.ray_missed},
+                      {"slice_missed", st.sampler.slice_missed}}},
+                    {"rejected", rejected},
+                    {"solved", st.solved},
+                    {"holding", st.holding},
+                    {"returned", plan.result.grasps.size()},
+                    {"threads", st.threads},
+                    {"seconds",
+                     {{"load", plan.seconds.load},
+                      {"surface", plan.seconds.surface},
+                      {"sampling", st.seconds_sampling},
+                      {"reachability", st.seconds_reachability},
+                      {"solve", st.seconds_solve},
+                      {"scoring", st.seconds_scoring},
+                      {"total", plan.seconds.total}}}};
+  if (!plan.found())
+    j["why_none"] = st.candidates == 0 ? "no candidate could be made on this surface"
+                                       : "every candidate was rejected (see stats.rejected)";
+  return j;
+}
+
+ordered_json contact_json(const PlannedGrasp& g, int i, double mu) {
+  const ContactForces& c = g.forces.contacts[i];
+  return {{"position", vec_json(g.fingers[i].p_OC)},
+          {"normal", vec_json(g.fingers[i].normal_O)},
+          {"approach", vec_json(g.fingers[i].approach_O)},
+          {"force", vec_json(c.force_O)},
+          {"equilibrating_force", vec_json(c.equilibrating_force_O)},
+          {"interaction_force", vec_json(c.interaction_force_O)},
+          {"tan_phi_predicted", num_json(c.tan_phi_predicted)},
+          {"tan_phi_actual", num_json(c.tan_phi_actual)},
+          {"mu", mu}};
+}
+
+ordered_json grasp_json(const PlannedGrasp& g, int rank, double mu) {
+  ordered_json j;
+  j["rank"] = rank;
+  j["score"] = g.score;
+  j["holds"] = holds(g.terms);
+  j["strategy"] = to_string(g.strategy);
+  j["heuristic"] = {{"normal_concurrency_deg", num_json(g.terms.normal_concurrency_deg)},
+                    {"axis_offset", num_json(g.terms.axis_offset)},
+                    {"worst_friction_ratio", num_json(g.terms.worst_friction_ratio)},
+                    {"max_finger_force", num_json(g.terms.max_finger_force)},
+                    {"grasp_matrix_min_singular_value", num_json(g.terms.grasp_matrix_min_singular_value)}};
+  j["centroid"] = vec_json(g.forces.centroid_O);
+  j["wrench_axis"] = wrench_axis_json(g.forces.axis);
+  const Eigen::Quaterniond& q = g.pose.q_OH;
+  j["pose"] = {{"position", vec_json(g.pose.p_OH)},
+               {"quaternion_xyzw", {num_json(q.x()), num_json(q.y()), num_json(q.z()), num_json(q.w())}},
+               {"matrix", matrix_json(g.pose.R_OH)}};
+  j["scale"] = num_json(g.forces.scale);
+  ordered_json contacts = ordered_json::array();
+  for (int i = 0; i < g.n; ++i) contacts.push_back(contact_json(g, i, mu));
+  j["contacts"] = contacts;
+  return j;
+}
+
+}  // namespace
+
+ordered_json plan_json(const MeshPlan& plan) {
+  ordered_json out;
+  out["mesh"] = mesh_json(plan.mesh);
+  out["load"] = load_json(plan.load);
+  out["hand"] = hand_json(plan.hand, plan.settings.sampler.fingers);
+  out["settings"] = settings_json(plan.settings);
+  out["stats"] = stats_json(plan);
+  ordered_json grasps = ordered_json::array();
+  const auto& gs = plan.result.grasps;
+  for (size_t i = 0; i < gs.size(); ++i)
+    grasps.push_back(grasp_json(gs[i], static_cast<int>(i) + 1, plan.settings.sampler.mu));
+  out["grasps"] = grasps;
+  return out;
+}
+
+}  // namespace grasp
