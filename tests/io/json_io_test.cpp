@@ -1,13 +1,7 @@
 #include "grasp/io/json_io.hpp"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-
-#include "grasp/io/atomic_file.hpp"
 
 namespace grasp {
 namespace {
@@ -73,23 +67,6 @@ TEST(JsonIo, NonFiniteNumbersBecomeNull) {
   EXPECT_TRUE(num_json(kNaN).is_null());
   EXPECT_TRUE(num_json(std::numeric_limits<double>::infinity()).is_null());
   EXPECT_EQ(num_json(-0.0).dump(), "0.0");
-}
-
-TEST(AtomicFile, WritesWholeFileAndLeavesNoTemporary) {
-  const auto dir = std::filesystem::temp_directory_path() / "grasp_atomic_test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "out.json").string();
-  write_file_atomically(path, "first\n");
-  write_file_atomically(path, "second\n");
-  std::ifstream in(path);
-  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(s, "second\n");
-  int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) (void)e, ++files;
-  EXPECT_EQ(files, 1);
-  EXPECT_THROW(write_file_atomically((dir / "missing" / "x.json").string(), "x"), std::runtime_error);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The whole test suite again, built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (any report fails the run), in build-sanitize/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DGRASP_SANITIZE=ON -DGRASP_WERROR=ON \
+  -DGRASP_BUILD_BENCH=OFF ${GRASP_CMAKE_ARGS:-} >/dev/null
+cmake --build build-sanitize -j"$(nproc)"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)"
