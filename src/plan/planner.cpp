@@ -67,67 +67,61 @@ HandPose hand_pose(const FingerPlacement* fingers, int n, const Vector3d& p_Ocom
   return pose;
 }
 
-PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
-                       const Vector3d& p_Ocom, const PlanOptions& options) {
-  PlanResult result;
-  PlanStats& stats = result.stats;
+namespace {
+
+// What every candidate's evaluation reads.
+struct EvaluationContext {
+  const Reachability& reach;
+  const Wrench& load;
+  const Vector3d& p_Ocom;
+  const PlanOptions& options;
+  double load_magnitude;  ///< [N], see plan_grasps
+};
+
+// Reachability, the force solve and the score of one candidate set.
+Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext& ctx) {
+  const PlanOptions& options = ctx.options;
   const int n = options.sampler.fingers;
+  Evaluation ev;
+  PlannedGrasp& g = ev.grasp;
+  g.candidate = index;
+  g.strategy = set.strategy;
+  g.n = n;
+  auto t = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    g.fingers[i].p_OC = set.points[i].p_OS;
+    g.fingers[i].normal_O = set.points[i].normal_O;
+    g.fingers[i].approach_O = set.points[i].normal_O;
+  }
+  g.pose = hand_pose(g.fingers.data(), n, ctx.p_Ocom, ctx.load);
+  ev.rejection = ctx.reach.check(g.fingers.data(), n, g.pose.R_OH.col(2));
+  ev.t_reach = seconds_since(t);
+  if (ev.rejection != Rejection::kNone) return ev;
+  t = Clock::now();
+  std::array<Contact, kMaxFingers> contacts;
+  bool distinct = true;
+  for (int i = 0; i < n; ++i) {
+    contacts[i].p_OC = g.fingers[i].p_OC;
+    contacts[i].normal_O = g.fingers[i].normal_O;
+    contacts[i].mu = options.sampler.mu / options.safety_factor;
+    for (int j = 0; j < i; ++j) distinct = distinct && contacts[i].p_OC != contacts[j].p_OC;
+  }
+  if (distinct) solve_force_distribution(contacts.data(), n, ctx.load, options.solve, &g.forces);
+  ev.t_solve = seconds_since(t);
+  if (!distinct || !g.forces.feasible) return ev;
+  t = Clock::now();
+  for (int i = 0; i < n; ++i) contacts[i].mu = options.sampler.mu;  // judged by the true mu
+  g.terms = heuristic_terms(contacts.data(), n, g.forces);
+  g.score = heuristic_score(g.terms, options.weights, ctx.load_magnitude);
+  ev.solved = true;
+  ev.t_score = seconds_since(t);
+  return ev;
+}
 
-  const auto t0 = Clock::now();
-  const std::vector<CandidateSet> candidates =
-      make_candidates(surface, load, p_Ocom, options.sampler, &stats.sampler);
-  stats.seconds_sampling = seconds_since(t0);
-  stats.candidates = static_cast<int>(candidates.size());
-
-  // The load's size in newtons: |F| plus its moment about the COM over the
-  // object's half-diagonal, so a pure couple has a size too.
-  double half_diagonal = 0.0;
-  for (const Vector3d& v : surface.mesh().vertices)
-    half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
-  const double load_magnitude =
-      load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12);
-
-  std::vector<Evaluation> evals(candidates.size());
-  auto evaluate = [&](size_t c) {
-    const CandidateSet& set = candidates[c];
-    Evaluation& ev = evals[c];
-    PlannedGrasp& g = ev.grasp;
-    g.candidate = static_cast<int>(c);
-    g.strategy = set.strategy;
-    g.n = n;
-    auto t = Clock::now();
-    for (int i = 0; i < n; ++i) {
-      g.fingers[i].p_OC = set.points[i].p_OS;
-      g.fingers[i].normal_O = set.points[i].normal_O;
-      g.fingers[i].approach_O = set.points[i].normal_O;
-    }
-    g.pose = hand_pose(g.fingers.data(), n, p_Ocom, load);
-    ev.rejection = reach.check(g.fingers.data(), n, g.pose.R_OH.col(2));
-    ev.t_reach = seconds_since(t);
-    if (ev.rejection != Rejection::kNone) return;
-    t = Clock::now();
-    std::array<Contact, kMaxFingers> contacts;
-    bool distinct = true;
-    for (int i = 0; i < n; ++i) {
-      contacts[i].p_OC = g.fingers[i].p_OC;
-      contacts[i].normal_O = g.fingers[i].normal_O;
-      contacts[i].mu = options.sampler.mu / options.safety_factor;
-      for (int j = 0; j < i; ++j) distinct = distinct && contacts[i].p_OC != contacts[j].p_OC;
-    }
-    if (distinct) solve_force_distribution(contacts.data(), n, load, options.solve, &g.forces);
-    ev.t_solve = seconds_since(t);
-    if (!distinct || !g.forces.feasible) return;
-    t = Clock::now();
-    for (int i = 0; i < n; ++i) contacts[i].mu = options.sampler.mu;  // judged by the true mu
-    g.terms = heuristic_terms(contacts.data(), n, g.forces);
-    g.score = heuristic_score(g.terms, options.weights, load_magnitude);
-    ev.solved = true;
-    ev.t_score = seconds_since(t);
-  };
-
-  stats.threads = std::max(1, parallel_for(candidates.size(), options.threads, evaluate));
-
-  // Gather in candidate order, so the result does not depend on the schedule.
+// Counts the outcomes and keeps the best `top`, gathering in candidate order so
+// that the result does not depend on the schedule.
+void rank(const std::vector<Evaluation>& evals, int top, PlanResult* result) {
+  PlanStats& stats = result->stats;
   std::vector<const PlannedGrasp*> ranked;
   for (const Evaluation& ev : evals) {
     stats.seconds_reachability += ev.t_reach;
@@ -146,8 +140,36 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
   std::stable_sort(ranked.begin(), ranked.end(), [](const PlannedGrasp* a, const PlannedGrasp* b) {
     return a->score > b->score;
   });
-  const size_t keep = std::min(ranked.size(), static_cast<size_t>(std::max(0, options.top)));
-  for (size_t i = 0; i < keep; ++i) result.grasps.push_back(*ranked[i]);
+  const size_t keep = std::min(ranked.size(), static_cast<size_t>(std::max(0, top)));
+  for (size_t i = 0; i < keep; ++i) result->grasps.push_back(*ranked[i]);
+}
+
+}  // namespace
+
+PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
+                       const Vector3d& p_Ocom, const PlanOptions& options) {
+  PlanResult result;
+  PlanStats& stats = result.stats;
+  const auto t0 = Clock::now();
+  const std::vector<CandidateSet> candidates =
+      make_candidates(surface, load, p_Ocom, options.sampler, &stats.sampler);
+  stats.seconds_sampling = seconds_since(t0);
+  stats.candidates = static_cast<int>(candidates.size());
+
+  // The load's size in newtons: |F| plus its moment about the COM over the
+  // object's half-diagonal, so a pure couple has a size too.
+  double half_diagonal = 0.0;
+  for (const Vector3d& v : surface.mesh().vertices)
+    half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
+  const EvaluationContext ctx{
+      reach, load, p_Ocom, options,
+      load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12)};
+
+  std::vector<Evaluation> evals(candidates.size());
+  stats.threads = std::max(1, parallel_for(candidates.size(), options.threads, [&](size_t c) {
+                             evals[c] = evaluate(candidates[c], static_cast<int>(c), ctx);
+                           }));
+  rank(evals, options.top, &result);
   return result;
 }
 
