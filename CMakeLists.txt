@@ -108,6 +108,11 @@ if(GRASP_BUILD_TESTS)
     add_test(NAME cli_${cli} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_${cli}_test.sh
              $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+  # The README's library example, built and run.
+  add_executable(plan_api_example examples/plan_api.cpp)
+  target_link_libraries(plan_api_example PRIVATE grasp_core nlohmann_json::nlohmann_json)
+  add_test(NAME example_plan_api COMMAND plan_api_example ${CMAKE_CURRENT_SOURCE_DIR}/meshes/mug.obj)
+  set_tests_properties(example_plan_api PROPERTIES PASS_REGULAR_EXPRESSION "best score 0\\.[0-9]+")
   # Behaviour lock: byte-identical output (timings aside) for the examples,
   # meshes/, the YCB objects and every bad file in tests/data/.
   add_test(NAME golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/golden/check.sh
