@@ -23,6 +23,8 @@ find_package(assimp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_path(QHULL_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 
 # Warnings, -Werror and the sanitizers, for each of our own targets (never for
 # the libraries we find).
@@ -60,12 +62,12 @@ target_compile_options(grasp_surface PRIVATE -Wno-maybe-uninitialized)
 add_library(grasp_core ${GRASP_SOURCES} $<TARGET_OBJECTS:grasp_surface>)
 set_target_properties(grasp_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR})
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GLPK_INCLUDE_DIR} ${QHULL_INCLUDE_DIR})
 # Heavy libraries and the JSON library stay private: their headers appear only
 # in .cpp files, never in include/grasp/.
 target_link_libraries(grasp_core
   PUBLIC Eigen3::Eigen Threads::Threads grasp_warnings
-  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr)
+  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} ${QHULL_R_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr)
 # sqrt without errno lets g++ vectorize the solver's loops.
 file(GLOB GRASP_SOLVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/solve/*.cpp)
 set_source_files_properties(${GRASP_SOLVE_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

@@ -1,0 +1,107 @@
+#include "grasp/score/quality.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include "grasp/solve/wrench.hpp"
+
+namespace grasp {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+void check(const Contact* contacts, int n, const QualityOptions& o) {
+  if (n < 1) throw std::invalid_argument("grasp quality: needs at least 1 contact, got " + std::to_string(n));
+  if (o.pyramid_sides < 3)
+    throw std::invalid_argument("grasp quality: pyramid_sides must be >= 3, got " +
+                                std::to_string(o.pyramid_sides));
+  if (!(o.torque_length > 0.0) || !std::isfinite(o.torque_length))
+    throw std::invalid_argument("grasp quality: torque_length must be a length > 0 [m]");
+  if (!(o.torsion >= 0.0) || !std::isfinite(o.torsion))
+    throw std::invalid_argument("grasp quality: torsion must be >= 0 [m]");
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "contacts[" + std::to_string(i) + "]";
+    if (!contacts[i].has_normal() || !(contacts[i].normal_O.norm() > 0.0))
+      throw std::invalid_argument("grasp quality: " + name + " needs a non-zero normal");
+    if (!(contacts[i].mu > 0.0) || !std::isfinite(contacts[i].mu))
+      throw std::invalid_argument("grasp quality: " + name + ".mu must be finite and > 0");
+    if (!contacts[i].p_OC.allFinite())
+      throw std::invalid_argument("grasp quality: " + name + ".position must be finite");
+  }
+}
+
+// The primitive wrenches, six coordinates each, one after another (qhull's layout).
+std::vector<double> primitive_wrenches(const Contact* contacts, int n, const Eigen::Vector3d& p_Oref,
+                                       const QualityOptions& o) {
+  const int m = o.pyramid_sides;
+  std::vector<double> w;
+  w.reserve(static_cast<size_t>(n) * m * 6 * 2);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d normal = contacts[i].normal_O.normalized();
+    const Eigen::Matrix3d frame = frame_with_z(normal);
+    const Eigen::Vector3d r = (contacts[i].p_OC - p_Oref) / o.torque_length;
+    for (int j = 0; j < m; ++j) {
+      const double t = kTwoPi * j / m;
+      const Eigen::Vector3d f =
+          -normal + contacts[i].mu * (std::cos(t) * frame.col(0) + std::sin(t) * frame.col(1));
+      const Eigen::Vector3d tau = r.cross(f);
+      for (double s : o.torsion > 0.0 ? std::vector<double>{1.0, -1.0} : std::vector<double>{0.0}) {
+        const Eigen::Vector3d twist = tau - s * (o.torsion / o.torque_length) * normal;
+        w.insert(w.end(), {f.x(), f.y(), f.z(), twist.x(), twist.y(), twist.z()});
+      }
+    }
+  }
+  return w;
+}
+
+// The smallest distance from the origin to a facet of the hull of the points, or
+// a value <= 0 when the origin is not strictly inside (or the hull is flat).
+double origin_depth(std::vector<double>* points) {
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  std::FILE* quiet = std::fopen("/dev/null", "w");
+  qh_zero(qh, quiet);
+  char flags[] = "qhull Qt Pp";
+  const int count = static_cast<int>(points->size() / 6);
+  const int status = qh_new_qhull(qh, 6, count, points->data(), False, flags, nullptr, quiet);
+  double depth = -1.0;
+  if (status == 0) {
+    depth = std::numeric_limits<double>::infinity();
+    facetT* facet;
+    FORALLfacets {
+      // Outward facet normals: a point x is inside when normal . x + offset < 0.
+      depth = std::min(depth, -facet->offset);
+    }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  if (quiet) std::fclose(quiet);
+  return depth;
+}
+
+}  // namespace
+
+GraspQuality grasp_quality(const Contact* contacts, int n, const Eigen::Vector3d& p_Oref,
+                           const QualityOptions& options) {
+  check(contacts, n, options);
+  std::vector<double> points = primitive_wrenches(contacts, n, p_Oref, options);
+  GraspQuality q;
+  const double depth = origin_depth(&points);
+  // A depth within rounding of zero is the origin on the boundary: not closure.
+  if (depth > 1e-12) {
+    q.force_closure = true;
+    q.epsilon = depth;
+  }
+  return q;
+}
+
+}  // namespace grasp
