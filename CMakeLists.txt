@@ -125,4 +125,7 @@ if(GRASP_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(grasp_bench bench/solve_bench.cpp bench/batch_bench.cpp)
   target_link_libraries(grasp_bench PRIVATE grasp_core benchmark::benchmark)
+  # The independent grasp checker of bench/eval_grasps.sh.
+  add_executable(grasp_check bench/grasp_check.cpp)
+  target_link_libraries(grasp_check PRIVATE grasp_core nlohmann_json::nlohmann_json)
 endif()

@@ -1,0 +1,122 @@
+// An independent check of the grasps in a `grasp plan` document: it ignores
+// the planner's own verdicts and recomputes, from the contacts alone,
+//  - force closure and the Ferrari-Canny epsilon (8-sided pyramids at the true mu);
+//  - whether any distribution applies the load inside the true cones (GLPK with
+//    64-sided inscribed pyramids: within 0.12 % of the cones) and its optimum, at
+//    mu and at mu/safety (the planner's friction margin);
+//  - whether the REPORTED forces apply the load and stay inside the true cones.
+// One JSON line per grasp on standard output.
+//   grasp_check PLAN.json
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "grasp/score/quality.hpp"
+#include "grasp/solve/optimal.hpp"
+
+namespace {
+
+using Eigen::Vector3d;
+using nlohmann::json;
+
+Vector3d vec(const json& j) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
+    return Vector3d::Constant(grasp::kNaN);
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+// Equilibrium residual (relative) and the worst friction use of the reported forces.
+struct Reported {
+  double residual{grasp::kNaN};
+  double worst_tan_over_mu{grasp::kNaN};  ///< inf when a finger pulls
+  double max_normal_force{0};
+};
+
+Reported check_reported(const std::vector<grasp::Contact>& cs, const std::vector<Vector3d>& F,
+                        const grasp::Wrench& load, const std::vector<Vector3d>& torsion) {
+  Reported r;
+  Vector3d f = Vector3d::Zero(), m = Vector3d::Zero();
+  double worst = 0, scale = 0;
+  for (size_t i = 0; i < cs.size(); ++i) {
+    f += F[i];
+    m += cs[i].p_OC.cross(F[i]) + torsion[i];
+    scale += F[i].norm();
+    const Vector3d n = cs[i].normal_O.normalized();
+    const double fn = -F[i].dot(n);
+    r.max_normal_force = std::max(r.max_normal_force, fn);
+    worst = fn > 0 ? std::max(worst, (F[i] + fn * n).norm() / fn / cs[i].mu) : INFINITY;
+  }
+  const double size = load.force_O.norm() + scale;
+  r.residual = ((f - load.force_O).norm() + (m - load.moment_about(Vector3d::Zero())).norm() / 0.1) /
+               std::max(size, 1e-300);
+  r.worst_tan_over_mu = worst;
+  return r;
+}
+
+double optimum(std::vector<grasp::Contact> cs, const grasp::Wrench& load, double mu) {
+  for (auto& c : cs) c.mu = mu;
+  grasp::OptimalOptions o;
+  o.pyramid_sides = 64;
+  const grasp::OptimalResult r = grasp::solve_optimal_lp(cs, load, o);
+  return r.inscribed.feasible ? r.inscribed.max_normal_force : INFINITY;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: grasp_check PLAN.json\n";
+    return 2;
+  }
+  std::ifstream in(argv[1]);
+  json plan;
+  try {
+    plan = json::parse(in);
+  } catch (const std::exception& e) {
+    std::cerr << argv[1] << ": not a plan: " << e.what() << "\n";
+    return 2;
+  }
+  const double mu = plan["settings"]["mu"].get<double>();
+  const double safety = plan["settings"].value("safety_factor", 1.0);
+  grasp::Wrench load;
+  load.force_O = vec(plan["load"]["force"]);
+  load.p_OP = vec(plan["load"]["point"]);
+  load.couple_O = vec(plan["load"]["couple"]);
+  const Vector3d com = vec(plan["mesh"]["center_of_mass"]);
+  const Vector3d lo = vec(plan["mesh"]["bbox"]["min"]), hi = vec(plan["mesh"]["bbox"]["max"]);
+  grasp::QualityOptions q;
+  q.torque_length = 0.5 * (hi - lo).norm();  // the checker's own characteristic length
+  for (const json& g : plan["grasps"]) {
+    std::vector<grasp::Contact> cs;
+    std::vector<Vector3d> F, torsion;
+    for (const json& c : g["contacts"]) {
+      grasp::Contact k;
+      k.p_OC = vec(c["position"]);
+      k.normal_O = vec(c["normal"]);
+      k.mu = mu;
+      cs.push_back(k);
+      F.push_back(vec(c["force"]));
+      torsion.push_back(c.contains("torsion") ? vec(c["torsion"]) : Vector3d::Zero());
+    }
+    const grasp::GraspQuality quality = grasp::grasp_quality(cs.data(), static_cast<int>(cs.size()), com, q);
+    const Reported rep = check_reported(cs, F, load, torsion);
+    const double opt_mu = optimum(cs, load, mu), opt_margin = optimum(cs, load, mu / safety);
+    json out = {{"rank", g["rank"]},
+                {"score", g["score"]},
+                {"planner_holds", g["holds"]},
+                {"force_closure", quality.force_closure},
+                {"epsilon", quality.epsilon},
+                {"load_feasible", std::isfinite(opt_mu)},
+                {"optimum_at_mu", std::isfinite(opt_mu) ? json(opt_mu) : json(nullptr)},
+                {"optimum_at_margin", std::isfinite(opt_margin) ? json(opt_margin) : json(nullptr)},
+                {"reported_residual", rep.residual},
+                {"reported_worst_tan_over_mu", std::isfinite(rep.worst_tan_over_mu) ? json(rep.worst_tan_over_mu) : json(nullptr)},
+                {"reported_slip_free", rep.residual < 1e-6 && rep.worst_tan_over_mu <= 1 + 1e-6},
+                {"reported_max_normal_force", rep.max_normal_force}};
+    std::cout << out.dump() << "\n";
+  }
+  return 0;
+}
