@@ -23,6 +23,9 @@ find_package(assimp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 
 # Warnings, -Werror and the sanitizers, for each of our own targets (never for
 # the libraries we find).
@@ -65,7 +68,8 @@ target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 # in .cpp files, never in include/grasp/.
 target_link_libraries(grasp_core
   PUBLIC Eigen3::Eigen Threads::Threads grasp_warnings
-  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr)
+  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr
+          pugixml::pugixml PkgConfig::MINIZIP)
 # sqrt without errno lets g++ vectorize the solver's loops.
 file(GLOB GRASP_SOLVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/solve/*.cpp)
 set_source_files_properties(${GRASP_SOLVE_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

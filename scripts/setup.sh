@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   cmake g++ make python3 python3-jsonschema parallel
   libeigen3-dev libcli11-dev nlohmann-json3-dev libglpk-dev libssl-dev
-  libassimp-dev libcgal-dev libfcl-dev
+  libassimp-dev libcgal-dev libfcl-dev libminizip-dev libpugixml-dev pkgconf
   libgtest-dev libbenchmark-dev
 )
 
