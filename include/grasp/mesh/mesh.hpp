@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// A triangle mesh in the object frame O, and loading it from a file (assimp,
-/// behind src/mesh/load.cpp only).
+/// behind src/mesh/ only: load.cpp imports and merges, precheck_*.cpp check the
+/// formats assimp 5.2 mishandles).
 
 #include <array>
 #include <cstddef>
@@ -62,9 +63,10 @@ struct LoadReport {
 /// - Points and lines are ignored (counted in the report). Missing material or
 ///   texture files only warn. assimp's log never reaches stdout or stderr; its
 ///   warnings and errors go to `report->warnings`, prefixed "assimp: ".
-/// - PLY, OFF, ASCII STL, COLLADA index lists and 3MF packages (every zip entry's
-///   CRC) are checked before assimp reads them: assimp 5.2 crashes, hangs or
-///   invents data on some truncated or corrupt files of these formats.
+/// - PLY, OFF, ASCII STL, GLB headers, COLLADA index lists and 3MF packages
+///   (every zip entry's CRC) are checked before assimp reads them: assimp 5.2
+///   crashes, hangs or invents data on some truncated or corrupt files of these
+///   formats.
 /// Thread-safe: concurrent calls are fine (each gets its own assimp messages).
 /// @throws std::invalid_argument "<path>: <cause>; <fix>" for a missing, unreadable
 ///   or empty file, a directory, an unknown format, malformed or truncated
