@@ -78,6 +78,7 @@ class Package {
   std::string read_current(std::size_t keep, bool whole) {
     std::string name;
     const unz_file_info64 info = current_info(&name);
+    if (name.empty()) name = "(no name)";
     if (info.compression_method != 0 && info.compression_method != Z_DEFLATED)
       corrupt(path_, "the zip entry '" + name + "' uses compression method " +
                          std::to_string(info.compression_method) +
