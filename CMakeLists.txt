@@ -104,7 +104,7 @@ if(GRASP_BUILD_TESTS)
   add_executable(grasp_tests ${GRASP_TEST_SOURCES})
   target_include_directories(grasp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(grasp_tests PRIVATE grasp_test_support nlohmann_json::nlohmann_json
-                        GTest::gtest GTest::gtest_main)
+                        GTest::gtest GTest::gtest_main PkgConfig::MINIZIP)
   target_compile_definitions(grasp_tests PRIVATE GRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
 
