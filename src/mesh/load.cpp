@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -307,8 +308,10 @@ TriangleMesh merge(const std::vector<Instance>& instances, std::size_t in_vertic
   // last: the kept triangles' vertices come first, in order of first use.
   const std::size_t kept = corners.kept.size() / 3;
   rep->degenerate_dropped = corners.degenerate.size() / 3;
-  corners.kept.insert(corners.kept.end(), corners.degenerate.begin(), corners.degenerate.end());
-  TriangleMesh out = weld_corners(corners.kept);
+  std::vector<Vector3d> p_OC = std::move(corners.kept);
+  p_OC.insert(p_OC.end(), corners.degenerate.begin(), corners.degenerate.end());
+  corners.degenerate = {};
+  TriangleMesh out = weld_corners(p_OC);
   const std::size_t welded = out.vertices.size();
   out.triangles.resize(kept);
   int used = 0;

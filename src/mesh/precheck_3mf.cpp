@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,7 +43,7 @@ class Package {
     if (unzGetGlobalInfo64(zip_, &global) != UNZ_OK) corrupt(path_, "its zip directory is damaged");
     if (global.number_entry == 0) return;
     int rc = unzGoToFirstFile(zip_);
-    for (; rc == UNZ_OK; rc = unzGoToNextFile(zip_)) read_current(0, /*whole=*/true);
+    for (; rc == UNZ_OK; rc = unzGoToNextFile(zip_)) read(0, /*whole=*/true);
     if (rc != UNZ_END_OF_LIST_OF_FILE) corrupt(path_, "its zip directory is damaged");
   }
 
@@ -56,26 +55,9 @@ class Package {
   /// The current entry's size when inflated [bytes].
   ZPOS64_T current_size() { return current_info().uncompressed_size; }
 
-  /// The current entry's bytes: all of them, or (whole = false) the first `keep`.
-  std::string extract(std::size_t keep, bool whole) { return read_current(keep, whole); }
-
- private:
-  unz_file_info64 current_info(std::string* name = nullptr) {
-    unz_file_info64 info{};
-    if (unzGetCurrentFileInfo64(zip_, &info, nullptr, 0, nullptr, 0, nullptr, 0) != UNZ_OK)
-      corrupt(path_, "its zip directory is damaged");
-    if (name != nullptr) {
-      std::vector<char> buf(info.size_filename + 1, '\0');
-      unzGetCurrentFileInfo64(zip_, nullptr, buf.data(), static_cast<uLong>(buf.size()), nullptr, 0,
-                              nullptr, 0);
-      *name = std::string(buf.data(), info.size_filename);
-    }
-    return info;
-  }
-
   /// Reads the current entry, keeping its first `keep` bytes: to its end, with
   /// its length and CRC checked (whole), or only as far as `keep`.
-  std::string read_current(std::size_t keep, bool whole) {
+  std::string read(std::size_t keep, bool whole) {
     std::string name;
     const unz_file_info64 info = current_info(&name);
     if (name.empty()) name = "(no name)";
@@ -103,6 +85,20 @@ class Package {
     if (whole && (total != info.uncompressed_size || closed == UNZ_CRCERROR))
       corrupt(path_, "the zip entry '" + name + "' fails its CRC check (corrupt data)");
     return out;
+  }
+
+ private:
+  unz_file_info64 current_info(std::string* name = nullptr) {
+    unz_file_info64 info{};
+    if (unzGetCurrentFileInfo64(zip_, &info, nullptr, 0, nullptr, 0, nullptr, 0) != UNZ_OK)
+      corrupt(path_, "its zip directory is damaged");
+    if (name != nullptr) {
+      std::vector<char> buf(info.size_filename + 1, '\0');
+      unzGetCurrentFileInfo64(zip_, nullptr, buf.data(), static_cast<uLong>(buf.size()), nullptr, 0,
+                              nullptr, 0);
+      *name = std::string(buf.data(), info.size_filename);
+    }
+    return info;
   }
 
   const std::string& path_;
@@ -151,13 +147,13 @@ std::string check_3mf(const std::string& path) {
   zip.check_entries();
   if (!zip.locate("_rels/.rels"))
     refuse(path, "not a 3MF package: it has no _rels/.rels naming its 3D model; re-export it");
-  const std::string target = model_target(path, zip.extract(SIZE_MAX, /*whole=*/true));
+  const std::string target = model_target(path, zip.read(SIZE_MAX, /*whole=*/true));
   if (target.empty())
     refuse(path, "not a 3MF package: its _rels/.rels names no 3D model; re-export it");
   // assimp's zip reader skips empty entries: an empty model part is missing to it.
   if (!zip.locate(entry_name(target)) || zip.current_size() == 0)
     corrupt(path, "its 3D model part '" + target + "' is missing");
-  return model_unit(path, zip.extract(kModelHead, /*whole=*/false));
+  return model_unit(path, zip.read(kModelHead, /*whole=*/false));
 }
 
 }  // namespace grasp::mesh_detail
