@@ -51,10 +51,11 @@ ColladaUnit check_collada(const std::string& path);
 /// The unit a COLLADA file declares, without checking it. (precheck_collada.cpp)
 ColladaUnit read_collada_unit(const std::string& path);
 
-/// 3MF: every zip entry inflates and passes its CRC check, and the 3D model part
-/// that _rels/.rels names exists (assimp aborts otherwise). Returns the model's
-/// unit attribute in lower case ("millimeter" when absent, per the
-/// specification). (precheck_3mf.cpp)
+/// 3MF: every zip entry inflates and passes its CRC check, _rels/.rels is
+/// well-formed XML, and the 3D model part it names (found as assimp finds it) is
+/// there and not empty (assimp aborts otherwise). Returns the model's unit
+/// attribute in lower case ("millimeter" when absent, per the specification).
+/// (precheck_3mf.cpp)
 std::string check_3mf(const std::string& path);
 
 /// What the checks found that loading needs later.
