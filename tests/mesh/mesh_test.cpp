@@ -1,4 +1,4 @@
-// Loading meshes with assimp (src/mesh_io.cpp): every format gives the same box,
+// Loading meshes with assimp (src/mesh/): every format gives the same box,
 // scenes merge with their transforms, units scale, and every broken file is
 // refused with a message that names it.
 
