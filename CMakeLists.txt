@@ -25,6 +25,9 @@ find_package(CGAL REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_path(QHULL_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
 find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 
 # Warnings, -Werror and the sanitizers, for each of our own targets (never for
 # the libraries we find).
@@ -47,8 +50,9 @@ foreach(stage IN LISTS GRASP_STAGES)
 endforeach()
 
 # CGAL's usage requirements include -frounding-math, which stops g++ from
-# vectorising; keep them to the surface stage's files.
-file(GLOB GRASP_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/surface/*.cpp)
+# vectorising; keep them to the surface stage's files and the mesh stage's weld.
+file(GLOB GRASP_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/surface/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/mesh/weld.cpp)
 list(REMOVE_ITEM GRASP_SOURCES ${GRASP_CGAL_SOURCES})
 add_library(grasp_surface OBJECT ${GRASP_CGAL_SOURCES})
 set_target_properties(grasp_surface PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -67,7 +71,8 @@ target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 # in .cpp files, never in include/grasp/.
 target_link_libraries(grasp_core
   PUBLIC Eigen3::Eigen Threads::Threads grasp_warnings
-  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} ${QHULL_R_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr)
+  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} ${QHULL_R_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr
+          pugixml::pugixml PkgConfig::MINIZIP)
 # sqrt without errno lets g++ vectorize the solver's loops.
 file(GLOB GRASP_SOLVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/solve/*.cpp)
 set_source_files_properties(${GRASP_SOLVE_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
@@ -101,7 +106,7 @@ if(GRASP_BUILD_TESTS)
   add_executable(grasp_tests ${GRASP_TEST_SOURCES})
   target_include_directories(grasp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(grasp_tests PRIVATE grasp_test_support nlohmann_json::nlohmann_json
-                        GTest::gtest GTest::gtest_main)
+                        GTest::gtest GTest::gtest_main PkgConfig::MINIZIP)
   target_compile_definitions(grasp_tests PRIVATE GRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
 
