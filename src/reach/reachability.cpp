@@ -18,6 +18,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "grasp/common/math.hpp"
 #include "grasp/reach/hand.hpp"
 
 namespace grasp {
@@ -36,8 +37,6 @@ struct Reachability::Impl {
 };
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector3d unit(const Eigen::Vector3d& v, const char* what) {
   const double n = v.norm();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 namespace {
 
@@ -11,7 +13,7 @@ using Eigen::Vector3d;
 // A random unit vector, uniform on the sphere.
 Vector3d random_unit(std::mt19937_64& rng) {
   const double z = 2.0 * uniform01(rng) - 1.0;
-  const double phi = 2.0 * M_PI * uniform01(rng);
+  const double phi = 2.0 * kPi * uniform01(rng);
   const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
   return Vector3d(s * std::cos(phi), s * std::sin(phi), z);
 }
@@ -166,9 +168,9 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
           set.points[0] = *p;
           set.points[1] = *q;
         } else {
-          const double theta0 = 2.0 * M_PI * uniform01(rng);
+          const double theta0 = 2.0 * kPi * uniform01(rng);
           for (int i = 0; i < n && ok; ++i) {
-            const double th = theta0 + 2.0 * M_PI * i / n;
+            const double th = theta0 + 2.0 * kPi * i / n;
             const auto hit = outermost(a, std::cos(th) * e1 + std::sin(th) * e2);
             if (!hit) {
               ++stats->ray_missed;

@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 
 std::ostream& operator<<(std::ostream& os, const HeuristicTerms& t) {
@@ -25,7 +27,7 @@ HeuristicTerms heuristic_terms(const Contact* contacts, int n, const ForceDistri
     const Eigen::Vector3d r = contacts[i].p_OC - O;
     L2 += r.squaredNorm();
     const double cosine = std::clamp(contacts[i].normal_O.dot(r.normalized()), -1.0, 1.0);
-    worst_angle = std::max(worst_angle, std::acos(cosine) * 180.0 / M_PI);
+    worst_angle = std::max(worst_angle, std::acos(cosine) * 180.0 / kPi);
     const ContactForces& c = d.contacts[i];
     if (std::isnan(c.tan_phi_actual)) pulls = true;
     else worst_ratio = std::max(worst_ratio, c.tan_phi_actual / contacts[i].mu);

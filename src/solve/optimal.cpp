@@ -10,10 +10,10 @@
 
 #include <Eigen/Geometry>
 
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Owns a glp_prob and deletes it on every exit path.
 class LpGuard {

@@ -1,6 +1,7 @@
 #include "grasp/solve/wrench.hpp"
 
 #include <cmath>
+#include <limits>
 #include <ostream>
 
 namespace grasp {

@@ -17,10 +17,10 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------------------
 // Meshes.

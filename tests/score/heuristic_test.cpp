@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 namespace {
 
@@ -12,10 +14,10 @@ using Eigen::Vector3d;
 std::vector<Contact> ring(int n, double r, double normal_tilt_deg, const Vector3d& shift) {
   std::vector<Contact> cs;
   for (int i = 0; i < n; ++i) {
-    const double t = 2 * M_PI * i / n;
+    const double t = 2 * kPi * i / n;
     Contact c;
     c.p_OC = shift + r * Vector3d(std::cos(t), std::sin(t), 0);
-    const double tilt = normal_tilt_deg * M_PI / 180;
+    const double tilt = normal_tilt_deg * kPi / 180;
     c.normal_O = Vector3d(std::cos(t) * std::cos(tilt), std::sin(t) * std::cos(tilt), std::sin(tilt));
     c.mu = 0.5;
     cs.push_back(c);

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "grasp/common/math.hpp"
 #include "grasp/solve/force_distribution.hpp"
 
 // Counts heap allocations (every test in this executable goes through these), to check
@@ -110,7 +111,7 @@ Grasp degenerate_grasp(std::mt19937_64& rng, int n, int kind) {
       const Vector3d nrm = Vector3d(U(rng), U(rng), U(rng)).normalized();
       const Vector3d t1 = nrm.unitOrthogonal(), t2 = nrm.cross(t1);
       for (int i = 0; i < n; ++i) {
-        const double a = 2 * M_PI * (i + 0.3 * U(rng)) / n;
+        const double a = 2 * kPi * (i + 0.3 * U(rng)) / n;
         p.contacts[i].p_OC = centre + 0.05 * (std::cos(a) * t1 + std::sin(a) * t2);
       }
       const double tilt = std::pow(10.0, -1.0 - 11.0 * (0.5 + 0.5 * U(rng)));  // 1e-1..1e-12
@@ -284,7 +285,7 @@ TEST(ForceDistributionBatch, TwoContactsThroughTheirLineAreFeasible) {
 TEST(ForceDistributionBatch, PapersHexNutExample) {
   std::vector<Contact> cs;
   for (double deg : {-30.0, 210.0, 90.0}) {
-    const double t = deg * M_PI / 180.0;
+    const double t = deg * kPi / 180.0;
     Contact c;
     c.p_OC = 0.025 * Vector3d(std::cos(t), std::sin(t), 0.0);
     c.mu = 0.25;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "grasp/common/math.hpp"
 #include "support/test_util.hpp"
 
 namespace grasp {
@@ -35,7 +36,7 @@ Wrench make_load(const Vector3d& f, const Vector3d& p, const Vector3d& c) {
 std::vector<Contact> hex_nut_exact() {
   std::vector<Contact> cs;
   for (double deg : {-30.0, 210.0, 90.0}) {
-    const double t = deg * M_PI / 180.0;
+    const double t = deg * kPi / 180.0;
     const Vector3d dir(std::cos(t), std::sin(t), 0.0);
     cs.push_back(make_contact(0.025 * dir, dir, 0.25));
   }

@@ -9,10 +9,11 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// NOTES.md: the optimum of example (a) over finely linearised cones [N]. The exact
 /// value is 4 sqrt((1/0.075)^2 + (10/3)^2) = 54.9747... (symmetric solution).
 constexpr double kHexNutOptimum = 54.975;

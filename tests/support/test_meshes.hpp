@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "grasp/common/math.hpp"
 #include "grasp/mesh/mesh.hpp"
 
 namespace grasp::testing {
@@ -13,7 +14,7 @@ inline TriangleMesh make_prism(int k, double r, double h, double phase = 0.0) {
   TriangleMesh m;
   for (int s = 0; s < 2; ++s)
     for (int i = 0; i < k; ++i) {
-      const double t = phase + 2.0 * M_PI * i / k;
+      const double t = phase + 2.0 * kPi * i / k;
       m.vertices.emplace_back(r * std::cos(t), r * std::sin(t), s == 0 ? -h / 2 : h / 2);
     }
   const int bottom = static_cast<int>(m.vertices.size());

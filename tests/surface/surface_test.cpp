@@ -15,10 +15,10 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Axis-aligned box [lo, hi], 12 triangles, counter-clockwise seen from outside.
 /// Triangles 2k and 2k+1 form face k, in the order -x, +x, -y, +y, -z, +z.

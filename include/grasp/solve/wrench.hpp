@@ -5,11 +5,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <iosfwd>
-#include <limits>
+
+#include "grasp/common/math.hpp"
 
 namespace grasp {
-
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The wrench the fingers must apply to the object, in the object frame O:
 /// a force `force_O` [N] whose line of action passes through `p_OP` [m],
