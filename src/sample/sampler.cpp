@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "grasp/common/math.hpp"
+#include "grasp/common/random.hpp"
 
 namespace grasp {
 namespace {

@@ -378,13 +378,6 @@ Surface::~Surface() = default;
 
 const TriangleMesh& Surface::mesh() const { return impl_->mesh; }
 
-namespace {
-/// A double in [0, 1) from the top 53 bits of one draw: the same on every platform.
-double unit_double(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-}  // namespace
-
 std::vector<SurfacePoint> Surface::sample(int count, std::mt19937_64& rng) const {
   const Impl& m = *impl_;
   std::vector<SurfacePoint> out;
@@ -392,9 +385,9 @@ std::vector<SurfacePoint> Surface::sample(int count, std::mt19937_64& rng) const
   const double total = m.cumulative_area.back();
   out.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
-    const double u = unit_double(rng) * total;
-    const double r1 = unit_double(rng);
-    const double r2 = unit_double(rng);
+    const double u = uniform01(rng) * total;
+    const double r1 = uniform01(rng);
+    const double r2 = uniform01(rng);
     // The first triangle whose cumulative area exceeds u: zero-area triangles
     // have empty intervals and are never chosen.
     auto it = std::upper_bound(m.cumulative_area.begin(), m.cumulative_area.end(), u);

@@ -58,8 +58,4 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
                                           const Eigen::Vector3d& p_Ocom,
                                           const SamplerOptions& options, SamplerStats* stats);
 
-/// A double in [0, 1) from 53 bits of the generator: the same on every platform
-/// (std::uniform_real_distribution is implementation-defined).
-inline double uniform01(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
-
 }  // namespace grasp

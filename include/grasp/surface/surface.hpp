@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "grasp/common/random.hpp"
 #include "grasp/mesh/mesh.hpp"
 
 namespace grasp {
@@ -81,8 +82,9 @@ class Surface {
   /// `count` points, uniformly distributed by area; deterministic for the generator state.
   /// Each point takes exactly three draws of `rng` (triangle by cumulative area, then
   /// two barycentric coordinates, uniform with the square-root map), each draw made a
-  /// double in [0, 1) as (rng() >> 11) * 2^-53, so the same seed gives the same points
-  /// on every platform. Empty (and no draws) if count <= 0 or the area is zero.
+  /// double in [0, 1) by uniform01 (grasp/common/random.hpp), so the same seed gives
+  /// the same points on every platform. Empty (and no draws) if count <= 0 or the area
+  /// is zero.
   std::vector<SurfacePoint> sample(int count, std::mt19937_64& rng) const;
   /// The first surface hit along the ray origin + t dir, t > t_min (strictly; t in
   /// units of |dir|, dir need not be unit); nullopt if none, or if dir is zero or an
