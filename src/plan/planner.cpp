@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "grasp/common/frames.hpp"
+
 namespace grasp {
 namespace {
 

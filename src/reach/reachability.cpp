@@ -18,6 +18,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "grasp/common/frames.hpp"
 #include "grasp/common/math.hpp"
 #include "grasp/reach/hand.hpp"
 
@@ -46,19 +47,14 @@ Eigen::Vector3d unit(const Eigen::Vector3d& v, const char* what) {
   return v / n;
 }
 
-/// A rigid transform whose z axis is `z` (unit) and whose origin is `origin`.
-fcl::Transform3d frame_z(const Eigen::Vector3d& z, const Eigen::Vector3d& origin) {
-  // Any unit x perpendicular to z: cross with the coordinate axis least aligned to z.
-  Eigen::Index k;
-  z.cwiseAbs().minCoeff(&k);
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::Unit(k)).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear().col(0) = x;
-  tf.linear().col(1) = y;
-  tf.linear().col(2) = z;
-  tf.translation() = origin;
-  return tf;
+/// The FCL pose X_OS of a shape whose local z axis is the unit vector z_O and whose
+/// centre is p_OS (capsules and cylinders are symmetric about z, so the x axis is
+/// any of frame_with_z's).
+fcl::Transform3d pose_along(const Eigen::Vector3d& z_O, const Eigen::Vector3d& p_OS) {
+  fcl::Transform3d X_OS = fcl::Transform3d::Identity();
+  X_OS.linear() = frame_with_z(z_O);
+  X_OS.translation() = p_OS;
+  return X_OS;
 }
 
 /// Squared distance between segments [p0,p1] and [q0,q1] (Ericson, RTCD 5.1.9).
@@ -108,7 +104,7 @@ Finger place(const FingerPlacement& f, const HandModel& h) {
 }
 
 fcl::Transform3d capsule_pose(const Finger& g, const HandModel& h) {
-  return frame_z(g.axis, g.tip + 0.5 * h.finger_length * g.axis);
+  return pose_along(g.axis, g.tip + 0.5 * h.finger_length * g.axis);
 }
 
 }  // namespace
@@ -251,7 +247,7 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
     for (int i = 0; i < n; ++i) centroid += fingers[i].p_OC;
     centroid /= n;
     const Eigen::Vector3d centre = centroid + h.palm_offset * palm_axis;
-    if (hits(impl_->palm, frame_z(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
+    if (hits(impl_->palm, pose_along(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
     if ((centre.array() >= m.box_min.array()).all() && (centre.array() <= m.box_max.array()).all() &&
         std::abs(winding_number(m.vertices, m.triangles, centre)) > 0.5)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grasp/common/frames.hpp"
 #include "grasp/common/math.hpp"
 #include "grasp/common/random.hpp"
 

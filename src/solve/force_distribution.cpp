@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "grasp/common/frames.hpp"
 #include "grasp/solve/optimal.hpp"
 
 namespace grasp {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "grasp/common/frames.hpp"
 #include "grasp/common/math.hpp"
 
 namespace grasp {

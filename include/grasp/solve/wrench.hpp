@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The task load as a wrench, its screw axis, and the paper's body frame.
+/// The task load as a wrench, and its screw axis (the paper's body frame about that
+/// axis is frame_with_z, in grasp/common/frames.hpp).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -49,9 +50,5 @@ struct WrenchAxis {
 
 /// Computes the wrench axis: u = F/|F|, h = F.M_O/|F|^2, point F x M_O/|F|^2.
 WrenchAxis wrench_axis(const Wrench& w);
-
-/// Builds a right-handed orthonormal frame whose third column is the unit vector z
-/// (branchless construction of Duff et al. 2017). Columns are X_B, Y_B, Z_B.
-Eigen::Matrix3d frame_with_z(const Eigen::Vector3d& z);
 
 }  // namespace grasp
