@@ -19,6 +19,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "grasp/common/frames.hpp"
+#include "grasp/common/geometry.hpp"
 #include "grasp/common/math.hpp"
 #include "grasp/reach/hand.hpp"
 
@@ -32,7 +33,7 @@ struct Reachability::Impl {
   std::vector<std::unique_ptr<Bvh>> bvhs;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
-  Eigen::Vector3d box_min, box_max;
+  Eigen::AlignedBox3d box_O;  // of the vertices the triangles use [m]
   fcl::Capsuled finger{0.008, 0.08};
   fcl::Cylinderd palm{0.04, 0.01};
 };
@@ -129,12 +130,7 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
   Impl& m = *impl_;
   m.vertices = mesh.vertices;
   m.triangles = mesh.triangles;
-  m.box_min = m.box_max = mesh.vertices[mesh.triangles[0][0]];
-  for (const auto& t : mesh.triangles)
-    for (int k : t) {
-      m.box_min = m.box_min.cwiseMin(mesh.vertices[k]);
-      m.box_max = m.box_max.cwiseMax(mesh.vertices[k]);
-    }
+  m.box_O = bounding_box(mesh.vertices, mesh.triangles);
   // Chunks: halves by the triangles' centroids along the longest box axis.
   const int chunks = tris.size() > 20000 ? 2 : 1;
   std::vector<std::vector<fcl::Triangle>> parts(chunks);
@@ -142,7 +138,7 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
     parts[0] = std::move(tris);
   } else {
     int axis = 0;
-    (m.box_max - m.box_min).maxCoeff(&axis);
+    m.box_O.sizes().maxCoeff(&axis);
     auto key = [&](const fcl::Triangle& t) {
       return mesh.vertices[t[0]](axis) + mesh.vertices[t[1]](axis) + mesh.vertices[t[2]](axis);
     };
@@ -249,7 +245,7 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
     const Eigen::Vector3d centre = centroid + h.palm_offset * palm_axis;
     if (hits(impl_->palm, pose_along(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
-    if ((centre.array() >= m.box_min.array()).all() && (centre.array() <= m.box_max.array()).all() &&
+    if (m.box_O.contains(centre) &&
         std::abs(winding_number(m.vertices, m.triangles, centre)) > 0.5)
       return Rejection::kPalmHitsObject;
   }

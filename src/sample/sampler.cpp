@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "grasp/common/frames.hpp"
+#include "grasp/common/geometry.hpp"
 #include "grasp/common/math.hpp"
 #include "grasp/common/random.hpp"
 
@@ -18,16 +21,6 @@ Vector3d random_unit(std::mt19937_64& rng) {
   const double phi = 2.0 * kPi * uniform01(rng);
   const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
   return Vector3d(s * std::cos(phi), s * std::sin(phi), z);
-}
-
-// Bounding box of the mesh.
-void bounds(const TriangleMesh& mesh, Vector3d* lo, Vector3d* hi) {
-  *lo = Vector3d::Constant(std::numeric_limits<double>::infinity());
-  *hi = -*lo;
-  for (const Vector3d& v : mesh.vertices) {
-    *lo = lo->cwiseMin(v);
-    *hi = hi->cwiseMax(v);
-  }
 }
 
 // Two unit vectors completing u to an orthonormal basis.
@@ -86,9 +79,7 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
       perpendicular_only = std::abs(axis.pitch) > 0.0;
     }
   }
-  Vector3d lo, hi;
-  bounds(surface.mesh(), &lo, &hi);
-  const double diagonal = (hi - lo).norm();
+  const double diagonal = bounding_box(surface.mesh().vertices).diagonal().norm();
   // Half the object's extent along the axis.
   double along_lo = std::numeric_limits<double>::infinity(), along_hi = -along_lo;
   for (const Vector3d& v : surface.mesh().vertices) {

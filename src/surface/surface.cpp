@@ -31,6 +31,8 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
+#include "grasp/common/geometry.hpp"
+
 namespace grasp {
 namespace {
 
@@ -234,12 +236,8 @@ MeshCheck check_and_orient(TriangleMesh* mesh) {
   // positive iff its faces point outward (whatever the reference point; the
   // bounding-box centre keeps the sum well conditioned). Unlike an extreme-vertex
   // test it also gives the majority answer on a slightly self-intersecting shell.
-  Eigen::Vector3d lo = mesh->vertices.front(), hi = lo;
-  for (const auto& v : mesh->vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const Eigen::Vector3d ref = 0.5 * (lo + hi);
+  const Eigen::AlignedBox3d box = bounding_box(mesh->vertices);
+  const Eigen::Vector3d ref = 0.5 * (box.min() + box.max());
   std::vector<double> signed_volume(result.components, 0.0);
   for (std::size_t f = 0; f < polys.size(); ++f) {
     const Eigen::Vector3d a = to_eigen(points[polys[f][0]]) - ref;
@@ -270,13 +268,8 @@ MassProperties mass_properties(const TriangleMesh& mesh) {
   // Signed tetrahedra from a reference point r near the mesh (the bounding-box
   // centre): V = sum det(a, b, c) / 6, V c = sum det(a, b, c) / 6 (a + b + c) / 4,
   // with a, b, c relative to r. Exact for a closed outward mesh.
-  Eigen::Vector3d lo = mesh.vertices[mesh.triangles[0][0]], hi = lo;
-  for (const auto& tri : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      lo = lo.cwiseMin(mesh.vertices[tri[k]]);
-      hi = hi.cwiseMax(mesh.vertices[tri[k]]);
-    }
-  const Eigen::Vector3d ref = 0.5 * (lo + hi);
+  const Eigen::AlignedBox3d box = bounding_box(mesh.vertices, mesh.triangles);
+  const Eigen::Vector3d ref = 0.5 * (box.min() + box.max());
   double six_volume = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // 24 x first moment about ref
   for (const auto& tri : mesh.triangles) {
