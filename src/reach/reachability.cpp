@@ -20,7 +20,6 @@
 
 #include "grasp/common/frames.hpp"
 #include "grasp/common/geometry.hpp"
-#include "grasp/common/math.hpp"
 #include "grasp/reach/hand.hpp"
 
 namespace grasp {
@@ -189,21 +188,6 @@ bool hits(const fcl::CollisionGeometryd& shape, const fcl::Transform3d& tf,
   return false;
 }
 
-/// Generalized winding number of the mesh about p (1 inside a closed outward mesh,
-/// 0 outside; -1 inside an inward one).
-double winding_number(const std::vector<Eigen::Vector3d>& V,
-                      const std::vector<std::array<int, 3>>& T, const Eigen::Vector3d& p) {
-  double sum = 0.0;
-  for (const auto& t : T) {
-    const Eigen::Vector3d a = V[t[0]] - p, b = V[t[1]] - p, c = V[t[2]] - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    sum += 2.0 * std::atan2(num, den);
-  }
-  return sum / (4.0 * kPi);
-}
-
 }  // namespace
 
 Rejection Reachability::check(const FingerPlacement* fingers, int n,
@@ -245,9 +229,7 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
     const Eigen::Vector3d centre = centroid + h.palm_offset * palm_axis;
     if (hits(impl_->palm, pose_along(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
-    if (m.box_O.contains(centre) &&
-        std::abs(winding_number(m.vertices, m.triangles, centre)) > 0.5)
-      return Rejection::kPalmHitsObject;
+    if (winding_inside(m.vertices, m.triangles, m.box_O, centre)) return Rejection::kPalmHitsObject;
   }
   return Rejection::kNone;
 }

@@ -2,8 +2,8 @@
 /// CGAL behind grasp/surface.hpp. The only translation unit that includes CGAL.
 ///
 /// Kernel: Exact_predicates_inexact_constructions_kernel, so the predicates the
-/// AABB traversals, the slicer and Side_of_triangle_mesh decide with (orientation,
-/// do_intersect) are exact; constructed points are doubles.
+/// AABB traversals and the slicer decide with (orientation, do_intersect) are
+/// exact; constructed points are doubles.
 
 #include "grasp/surface/surface.hpp"
 
@@ -27,7 +27,6 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_halfedge_graph_segment_primitive.h>
 #include <CGAL/Polygon_mesh_slicer.h>
-#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
@@ -51,7 +50,6 @@ using EdgePrimitive = CGAL::AABB_halfedge_graph_segment_primitive<Mesh>;
 using EdgeTree = CGAL::AABB_tree<CGAL::AABB_traits<K, EdgePrimitive>>;
 using VertexPointMap = boost::property_map<Mesh, CGAL::vertex_point_t>::type;
 using Slicer = CGAL::Polygon_mesh_slicer<Mesh, K, VertexPointMap, EdgeTree>;
-using SideOf = CGAL::Side_of_triangle_mesh<Mesh, K, CGAL::Default, FaceTree>;
 
 Point to_cgal(const Eigen::Vector3d& p) { return Point(p.x(), p.y(), p.z()); }
 Eigen::Vector3d to_eigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
@@ -296,10 +294,11 @@ struct Surface::Impl {
   std::size_t last_positive{0};          // last triangle with positive area
   Mesh sm;
   std::vector<int> face_triangle;  // sm face index -> triangle index
+  std::vector<std::array<int, 3>> solid_triangles;  // the non-degenerate ones, for contains()
+  Eigen::AlignedBox3d solid_box;                   // of their vertices
   FaceTree face_tree;
   EdgeTree edge_tree;
   std::unique_ptr<Slicer> slicer;
-  std::unique_ptr<SideOf> side_of;
 
   SurfacePoint make_point(const Point& p, FIndex f) const {
     SurfacePoint s;
@@ -354,7 +353,9 @@ Surface::Surface(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
     if (static_cast<std::size_t>(f) != m.face_triangle.size())
       throw std::logic_error("Surface: unexpected face index");
     m.face_triangle.push_back(static_cast<int>(t));
+    m.solid_triangles.push_back(tri);
   }
+  m.solid_box = bounding_box(mesh.vertices, m.solid_triangles);
 
   if (m.sm.number_of_faces() == 0) return;
   // Build everything now, so that the const queries only read.
@@ -364,7 +365,6 @@ Surface::Surface(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   m.edge_tree.insert(edges(m.sm).first, edges(m.sm).second, m.sm);
   m.edge_tree.build();
   m.slicer = std::make_unique<Slicer>(m.sm, m.edge_tree);
-  m.side_of = std::make_unique<SideOf>(m.face_tree);
 }
 
 Surface::~Surface() = default;
@@ -483,8 +483,9 @@ double Surface::squared_distance(const Eigen::Vector3d& p) const {
 
 bool Surface::contains(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
-  if (!m.side_of || !finite(p)) return false;
-  return (*m.side_of)(to_cgal(p)) != CGAL::ON_UNBOUNDED_SIDE;
+  if (m.sm.number_of_faces() == 0 || !finite(p)) return false;
+  return squared_distance(p) == 0.0 ||
+         winding_inside(m.mesh.vertices, m.solid_triangles, m.solid_box, p);
 }
 
 }  // namespace grasp

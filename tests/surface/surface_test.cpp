@@ -506,6 +506,29 @@ TEST(SurfaceContains, BoxAndSphere) {
   EXPECT_FALSE(sphere.contains(Eigen::Vector3d(0.03, 0.03, 0.0)));
 }
 
+// contains() is the winding-number test: a shell counts once per turn around p.
+TEST(SurfaceContains, NestedShellsCountByWindingNumber) {
+  TriangleMesh outer = make_box(Eigen::Vector3d(-0.03, -0.03, -0.03), Eigen::Vector3d(0.03, 0.03, 0.03));
+  const TriangleMesh inner = make_box(Eigen::Vector3d(-0.01, -0.01, -0.01), Eigen::Vector3d(0.01, 0.01, 0.01));
+  TriangleMesh hollow = outer;
+  const int offset = static_cast<int>(hollow.vertices.size());
+  hollow.vertices.insert(hollow.vertices.end(), inner.vertices.begin(), inner.vertices.end());
+  for (auto t : inner.triangles) hollow.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const Eigen::Vector3d in_cavity(0.001, 0.002, 0.003), in_wall(0.02, 0.001, 0.002);
+  // Both shells outward (check_and_orient orients each component so): the cavity
+  // has winding number 2 and counts as inside, as mass_properties adds its volume.
+  const Surface both_outward(hollow);
+  EXPECT_TRUE(both_outward.contains(in_cavity));
+  EXPECT_TRUE(both_outward.contains(in_wall));
+  EXPECT_FALSE(both_outward.contains(Eigen::Vector3d(0.04, 0, 0)));
+  // The inner shell facing into the cavity: a true hollow, winding number 0 there.
+  for (std::size_t t = outer.triangles.size(); t < hollow.triangles.size(); ++t)
+    std::swap(hollow.triangles[t][1], hollow.triangles[t][2]);
+  const Surface hollowed(hollow);
+  EXPECT_FALSE(hollowed.contains(in_cavity));
+  EXPECT_TRUE(hollowed.contains(in_wall));
+}
+
 TEST(SurfaceThreads, ConcurrentQueriesMatchSerial) {
   const Surface s(make_uv_sphere(Eigen::Vector3d::Zero(), 0.04, 24, 44));
   std::mt19937_64 rng(3);

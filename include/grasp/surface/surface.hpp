@@ -67,7 +67,8 @@ struct SurfacePoint {
 /// (zero-area) triangles take no part in any query. Meant for a closed mesh that
 /// check_and_orient has oriented; any mesh works (a triangle that does not fit the
 /// halfedge structure is kept as a separate piece), but contains() and slice()
-/// only mean something for a closed one.
+/// only mean something for a closed one (contains() degrades gracefully: near the
+/// holes of an open mesh the winding number is fractional).
 /// Every const member may be called concurrently from several threads: all the
 /// trees are built in the constructor and queries only read.
 class Surface {
@@ -101,8 +102,13 @@ class Surface {
   SurfacePoint closest_point(const Eigen::Vector3d& p) const;
   /// Squared distance from p to the surface [m^2]; +inf on an empty surface.
   double squared_distance(const Eigen::Vector3d& p) const;
-  /// Whether p is inside the closed surface or on it (ray parity, exact predicates;
-  /// inside nested shells the answer alternates). False on an empty surface.
+  /// Whether p is inside the closed surface or on it: on it when squared_distance(p)
+  /// is 0, else inside by the generalized winding number of the non-degenerate
+  /// triangles (winding_inside, grasp/common/geometry.hpp: the one inside test, which
+  /// Reachability's palm check uses too). O(triangles) for a p inside the bounding
+  /// box. Inside nested outward shells counts as inside, so the cavity of a hollow
+  /// solid that check_and_orient oriented is inside, as mass_properties counts it.
+  /// False on an empty surface or for a non-finite p.
   bool contains(const Eigen::Vector3d& p) const;
   /// The mesh the queries answer about.
   const TriangleMesh& mesh() const;
