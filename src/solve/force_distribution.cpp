@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <ostream>
-#include <sstream>
-#include <stdexcept>
-#include <string>
 
 #include <Eigen/Dense>
 
@@ -204,48 +202,6 @@ std::ostream& operator<<(std::ostream& os, const ForceDistribution& d) {
        << "] tan_pred=" << c.tan_phi_predicted << " tan_act=" << c.tan_phi_actual << "\n";
   }
   return os << "}";
-}
-
-void validate_problem(const Contact* contacts, int n, const Wrench& load) {
-  auto fail = [](const std::string& msg) { throw std::invalid_argument(msg); };
-  if (n < 2) fail("contacts: need at least 2 contacts, got " + std::to_string(n));
-  if (n > kMaxContacts)
-    fail("contacts: at most " + std::to_string(kMaxContacts) + " contacts are supported, got " +
-         std::to_string(n));
-  auto check_finite = [&](const Vector3d& v, const std::string& field) {
-    if (!v.allFinite()) {
-      std::ostringstream os;
-      os << field << ": must be 3 finite numbers, got [" << v.transpose() << "]";
-      fail(os.str());
-    }
-  };
-  check_finite(load.force_O, "load.force");
-  check_finite(load.p_OP, "load.point");
-  check_finite(load.couple_O, "load.couple");
-  double extent = 0.0;
-  for (int i = 0; i < n; ++i) extent = std::max(extent, contacts[i].p_OC.cwiseAbs().maxCoeff());
-  for (int i = 0; i < n; ++i) {
-    const std::string name = "contacts[" + std::to_string(i) + "]";
-    check_finite(contacts[i].p_OC, name + ".position");
-    if (contacts[i].has_normal()) {
-      check_finite(contacts[i].normal_O, name + ".normal");
-      const double len = contacts[i].normal_O.norm();
-      if (len < 1e-9)
-        fail(name + ".normal: has zero length; give the outward unit surface normal or omit it");
-      if (std::abs(len - 1.0) > 1e-6)
-        fail(name + ".normal: must be a unit vector, got length " + std::to_string(len) +
-             "; normalise it (the JSON reader does this for you)");
-    }
-    const double mu = contacts[i].mu;
-    if (!std::isfinite(mu) || mu <= 0.0)
-      fail(name + ".mu: friction coefficient must be a finite number > 0, got " +
-           std::to_string(mu));
-    for (int j = 0; j < i; ++j) {
-      if ((contacts[i].p_OC - contacts[j].p_OC).norm() <= 1e-12 * std::max(extent, 1e-300))
-        fail(name + ".position: coincides with contacts[" + std::to_string(j) +
-             "]; every contact must be a distinct point");
-    }
-  }
 }
 
 namespace {

@@ -18,6 +18,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solve/validation.hpp"
+
 namespace grasp {
 
 std::size_t GraspBatch::padded_stride(std::size_t count) {
@@ -69,42 +71,6 @@ Wrench GraspBatch::load(std::size_t g) const {
   w.p_OP = Eigen::Vector3d::Zero();
   w.couple_O = Eigen::Vector3d(mx[g], my[g], mz[g]);
   return w;
-}
-
-namespace {
-
-void check_sizes(const GraspBatch& b) {
-  if (b.n < kBatchMinContacts || b.n > kBatchMaxContacts)
-    throw std::invalid_argument("GraspBatch: n must be in 2..8, got " + std::to_string(b.n));
-  if (b.stride < b.count)
-    throw std::invalid_argument("GraspBatch: stride " + std::to_string(b.stride) +
-                                " is smaller than count " + std::to_string(b.count));
-  const std::size_t nc = static_cast<std::size_t>(b.n) * b.stride;
-  const char* names[] = {"px", "py", "pz", "mu", "fx", "fy", "fz", "mx", "my", "mz"};
-  const std::vector<double>* arrays[] = {&b.px, &b.py, &b.pz, &b.mu, &b.fx,
-                                         &b.fy, &b.fz, &b.mx, &b.my, &b.mz};
-  for (int a = 0; a < 10; ++a) {
-    const std::size_t want = a < 4 ? nc : b.count;
-    if (arrays[a]->size() != want)
-      throw std::invalid_argument(std::string("GraspBatch: ") + names[a] + " has " +
-                                  std::to_string(arrays[a]->size()) + " entries, expected " +
-                                  std::to_string(want));
-  }
-}
-
-}  // namespace
-
-void validate_batch(const GraspBatch& b) {
-  check_sizes(b);
-  Contact cs[kBatchMaxContacts];
-  for (std::size_t g = 0; g < b.count; ++g) {
-    for (int j = 0; j < b.n; ++j) cs[j] = b.contact(j, g);
-    try {
-      validate_problem(cs, b.n, b.load(g));
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("grasps[" + std::to_string(g) + "]: " + e.what());
-    }
-  }
 }
 
 // ---------------------------------------------------------------------------------
@@ -358,7 +324,7 @@ void solve_one(const GraspBatch& b, std::size_t g, ForceDistribution* d, GraspBa
 }  // namespace
 
 void solve_batch(const GraspBatch& b, GraspBatchResult* r) {
-  check_sizes(b);
+  detail::check_batch_sizes(b);
   const std::size_t count = b.count;
   const std::size_t nc = static_cast<std::size_t>(b.n) * b.stride;
   r->n = b.n;

@@ -1,0 +1,94 @@
+#include "solve/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grasp {
+namespace detail {
+
+using Eigen::Vector3d;
+
+void check_problem(const Contact* contacts, int n, const Wrench& load,
+                   std::optional<std::size_t> grasp) {
+  auto fail = [&](const std::string& msg) {
+    throw std::invalid_argument(grasp ? "grasps[" + std::to_string(*grasp) + "]: " + msg : msg);
+  };
+  if (n < 2) fail("contacts: need at least 2 contacts, got " + std::to_string(n));
+  if (n > kMaxContacts)
+    fail("contacts: at most " + std::to_string(kMaxContacts) + " contacts are supported, got " +
+         std::to_string(n));
+  auto check_finite = [&](const Vector3d& v, const std::string& field) {
+    if (!v.allFinite()) {
+      std::ostringstream os;
+      os << field << ": must be 3 finite numbers, got [" << v.transpose() << "]";
+      fail(os.str());
+    }
+  };
+  check_finite(load.force_O, "load.force");
+  check_finite(load.p_OP, "load.point");
+  check_finite(load.couple_O, "load.couple");
+  double extent = 0.0;
+  for (int i = 0; i < n; ++i) extent = std::max(extent, contacts[i].p_OC.cwiseAbs().maxCoeff());
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "contacts[" + std::to_string(i) + "]";
+    check_finite(contacts[i].p_OC, name + ".position");
+    if (contacts[i].has_normal()) {
+      check_finite(contacts[i].normal_O, name + ".normal");
+      const double len = contacts[i].normal_O.norm();
+      if (len < 1e-9)
+        fail(name + ".normal: has zero length; give the outward unit surface normal or omit it");
+      if (std::abs(len - 1.0) > 1e-6)
+        fail(name + ".normal: must be a unit vector, got length " + std::to_string(len) +
+             "; normalise it (the JSON reader does this for you)");
+    }
+    const double mu = contacts[i].mu;
+    if (!std::isfinite(mu) || mu <= 0.0)
+      fail(name + ".mu: friction coefficient must be a finite number > 0, got " +
+           std::to_string(mu));
+    for (int j = 0; j < i; ++j) {
+      if ((contacts[i].p_OC - contacts[j].p_OC).norm() <= 1e-12 * std::max(extent, 1e-300))
+        fail(name + ".position: coincides with contacts[" + std::to_string(j) +
+             "]; every contact must be a distinct point");
+    }
+  }
+}
+
+void check_batch_sizes(const GraspBatch& b) {
+  if (b.n < kBatchMinContacts || b.n > kBatchMaxContacts)
+    throw std::invalid_argument("GraspBatch: n must be in 2..8, got " + std::to_string(b.n));
+  if (b.stride < b.count)
+    throw std::invalid_argument("GraspBatch: stride " + std::to_string(b.stride) +
+                                " is smaller than count " + std::to_string(b.count));
+  const std::size_t nc = static_cast<std::size_t>(b.n) * b.stride;
+  const char* names[] = {"px", "py", "pz", "mu", "fx", "fy", "fz", "mx", "my", "mz"};
+  const std::vector<double>* arrays[] = {&b.px, &b.py, &b.pz, &b.mu, &b.fx,
+                                         &b.fy, &b.fz, &b.mx, &b.my, &b.mz};
+  for (int a = 0; a < 10; ++a) {
+    const std::size_t want = a < 4 ? nc : b.count;
+    if (arrays[a]->size() != want)
+      throw std::invalid_argument(std::string("GraspBatch: ") + names[a] + " has " +
+                                  std::to_string(arrays[a]->size()) + " entries, expected " +
+                                  std::to_string(want));
+  }
+}
+
+}  // namespace detail
+
+void validate_problem(const Contact* contacts, int n, const Wrench& load) {
+  detail::check_problem(contacts, n, load);
+}
+
+void validate_batch(const GraspBatch& b) {
+  detail::check_batch_sizes(b);
+  Contact cs[kBatchMaxContacts];
+  for (std::size_t g = 0; g < b.count; ++g) {
+    for (int j = 0; j < b.n; ++j) cs[j] = b.contact(j, g);
+    detail::check_problem(cs, b.n, b.load(g), g);
+  }
+}
+
+}  // namespace grasp
