@@ -76,7 +76,7 @@ Wrench GraspBatch::load(std::size_t g) const {
 // ---------------------------------------------------------------------------------
 // The vectorised kernel.
 //
-// It evaluates the one-grasp fast path (solve_fast<N> in src/force_distribution.cpp)
+// It evaluates the one-grasp fast path (solve_fast<N> in src/solve/force_distribution.cpp)
 // with the same operations in the same order and without FMA contraction (the pragma
 // below; the library is built for baseline x86-64, which has no FMA), so every value
 // and every degeneracy test is bit-identical to the one-grasp path. That matters: the
@@ -99,7 +99,7 @@ Wrench GraspBatch::load(std::size_t g) const {
 
 namespace {
 
-constexpr double kDegenerate = 1e-12;  // as src/force_distribution.cpp
+constexpr double kDegenerate = 1e-12;  // as detail::kDegenerate (src/solve/solver_internal.hpp)
 
 // The kernel's arguments (restrict: inputs and outputs never overlap).
 #define GRASP_BATCH_PARAMS                                                                   \
