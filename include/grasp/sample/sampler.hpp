@@ -53,7 +53,8 @@ struct SamplerStats {
 
 /// Makes the candidates in a fixed order (strategy by strategy). The axis used is
 /// that of `load`, through the point of it nearest `p_Ocom`; a pure couple's axis
-/// runs through `p_Ocom`. Antipodal applies only to 2 fingers.
+/// runs through `p_Ocom`. Antipodal applies only to 2 fingers. The counts are added
+/// to `*stats` (required; not reset first).
 std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& load,
                                           const Eigen::Vector3d& p_Ocom,
                                           const SamplerOptions& options, SamplerStats* stats);
