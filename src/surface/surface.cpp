@@ -166,29 +166,98 @@ struct SoupVisitor : PMP::Default_orientation_visitor {
 // ---------------------------------------------------------------------------------
 // check_and_orient
 
+namespace {
+
+/// The triangles with three distinct indices as a polygon soup. Triangles with a
+/// repeated index have no edges to speak of: left out of the analysis and left
+/// untouched.
+struct Soup {
+  std::vector<std::array<std::size_t, 3>> polys;
+  std::vector<std::size_t> triangle;  // polygon -> index into mesh.triangles
+};
+
+Soup edge_soup(const TriangleMesh& mesh) {
+  Soup soup;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    if (repeats_index(tri)) continue;
+    soup.triangle.push_back(t);
+    soup.polys.push_back({static_cast<std::size_t>(tri[0]), static_cast<std::size_t>(tri[1]),
+                          static_cast<std::size_t>(tri[2])});
+  }
+  return soup;
+}
+
+/// The halfedge mesh whose vertex i is points[i] and face f is polys[f]; false
+/// (and sm partly built) when some polygon does not fit.
+bool build_halfedge_mesh(const std::vector<Point>& points,
+                         const std::vector<std::array<std::size_t, 3>>& polys, Mesh* sm) {
+  sm->reserve(static_cast<Mesh::size_type>(points.size()),
+              static_cast<Mesh::size_type>(3 * polys.size() / 2),
+              static_cast<Mesh::size_type>(polys.size()));
+  for (const Point& p : points) sm->add_vertex(p);
+  for (const auto& p : polys) {
+    const FIndex f = sm->add_face(VIndex(static_cast<Mesh::size_type>(p[0])),
+                                  VIndex(static_cast<Mesh::size_type>(p[1])),
+                                  VIndex(static_cast<Mesh::size_type>(p[2])));
+    if (f == Mesh::null_face()) return false;
+  }
+  return true;
+}
+
+using ComponentMap = Mesh::Property_map<FIndex, std::size_t>;
+
+/// Six times the signed volume of each connected component, by tetrahedra from
+/// the reference point ref_O. Positive iff the closed component's faces point
+/// outward (whatever the reference point; the bounding-box centre keeps the sum
+/// well conditioned). Unlike an extreme-vertex test it also gives the majority
+/// answer on a slightly self-intersecting shell.
+std::vector<double> component_volumes(const std::vector<Point>& points,
+                                      const std::vector<std::array<std::size_t, 3>>& polys,
+                                      const ComponentMap& fcc, std::size_t components,
+                                      const Eigen::Vector3d& ref_O) {
+  std::vector<double> signed_volume(components, 0.0);
+  for (std::size_t f = 0; f < polys.size(); ++f) {
+    const Eigen::Vector3d a = to_eigen(points[polys[f][0]]) - ref_O;
+    const Eigen::Vector3d b = to_eigen(points[polys[f][1]]) - ref_O;
+    const Eigen::Vector3d c = to_eigen(points[polys[f][2]]) - ref_O;
+    signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] += a.dot(b.cross(c));
+  }
+  return signed_volume;
+}
+
+/// Orients *mesh outward by flipping input triangles (vertex indices never
+/// change): polygon f ends up flipped iff orient_polygon_soup reversed it or its
+/// component has negative volume, not both. Returns whether any triangle flipped.
+bool write_back_orientation(const Soup& soup, const std::vector<char>& reversed,
+                            const ComponentMap& fcc, const std::vector<double>& signed_volume,
+                            TriangleMesh* mesh) {
+  bool flipped = false;
+  for (std::size_t f = 0; f < soup.polys.size(); ++f) {
+    const bool flip_component =
+        signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] < 0.0;
+    if ((reversed[f] != 0) == flip_component) continue;
+    auto& tri = mesh->triangles[soup.triangle[f]];
+    std::swap(tri[1], tri[2]);
+    flipped = true;
+  }
+  return flipped;
+}
+
+}  // namespace
+
 MeshCheck check_and_orient(TriangleMesh* mesh) {
   if (mesh == nullptr) throw std::invalid_argument("check_and_orient: null mesh");
   validate_indices(*mesh, "check_and_orient");
   MeshCheck result;
-
-  // Triangles with a repeated index have no edges to speak of: left out of the
-  // analysis and left untouched.
-  std::vector<std::size_t> used;  // polygon -> triangle index
-  std::vector<std::array<std::size_t, 3>> polys;
-  for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
-    const auto& tri = mesh->triangles[t];
-    if (repeats_index(tri)) continue;
-    used.push_back(t);
-    polys.push_back({static_cast<std::size_t>(tri[0]), static_cast<std::size_t>(tri[1]),
-                     static_cast<std::size_t>(tri[2])});
-  }
-  if (polys.empty()) {
+  Soup soup = edge_soup(*mesh);
+  if (soup.polys.empty()) {
     result.manifold = true;
     result.consistently_oriented = true;
     return result;
   }
 
-  const SoupStats stats = soup_stats(polys, mesh->vertices.size());
+  const SoupStats stats = soup_stats(soup.polys, mesh->vertices.size());
   result.consistently_oriented = stats.consistent;
   result.closed = stats.boundary_edges == 0 && stats.non_manifold_edges == 0;
   result.manifold = stats.non_manifold_edges == 0 && stats.non_manifold_vertices == 0;
@@ -201,58 +270,28 @@ MeshCheck check_and_orient(TriangleMesh* mesh) {
   // made one by orient_polygon_soup: consistent orientation per component (the
   // reversals are logged), vertices at pinches and non-manifold edges duplicated
   // (appended; their positions are copies, so the geometry below is unchanged).
-  std::vector<char> reversed(polys.size(), 0);
+  std::vector<char> reversed(soup.polys.size(), 0);
   if (!(result.manifold && result.consistently_oriented)) {
     SoupVisitor visitor;
     visitor.reversed = &reversed;
-    PMP::orient_polygon_soup(points, polys, CGAL::parameters::visitor(visitor));
+    PMP::orient_polygon_soup(points, soup.polys, CGAL::parameters::visitor(visitor));
   }
 
-  // Vertex i of sm is point i, face f is polygon f (when every add_face succeeds).
   Mesh sm;
-  sm.reserve(static_cast<Mesh::size_type>(points.size()),
-             static_cast<Mesh::size_type>(3 * polys.size() / 2),
-             static_cast<Mesh::size_type>(polys.size()));
-  for (const Point& p : points) sm.add_vertex(p);
-  for (const auto& p : polys) {
-    const FIndex f = sm.add_face(VIndex(static_cast<Mesh::size_type>(p[0])),
-                                 VIndex(static_cast<Mesh::size_type>(p[1])),
-                                 VIndex(static_cast<Mesh::size_type>(p[2])));
-    if (f == Mesh::null_face()) {
-      // Not expected after orient_polygon_soup; report what we know, touch nothing.
-      result.components = 0;
-      return result;
-    }
+  if (!build_halfedge_mesh(points, soup.polys, &sm)) {
+    // Not expected after orient_polygon_soup; report what we know, touch nothing.
+    result.components = 0;
+    return result;
   }
-
-  auto fcc = sm.add_property_map<FIndex, std::size_t>("f:grasp_cc", 0).first;
+  const ComponentMap fcc = sm.add_property_map<FIndex, std::size_t>("f:grasp_cc", 0).first;
   result.components = PMP::connected_components(sm, fcc);
-
   if (!result.closed || !CGAL::is_closed(sm)) return result;
 
-  // Outward test per component: the signed volume of a closed component is
-  // positive iff its faces point outward (whatever the reference point; the
-  // bounding-box centre keeps the sum well conditioned). Unlike an extreme-vertex
-  // test it also gives the majority answer on a slightly self-intersecting shell.
   const Eigen::AlignedBox3d box = bounding_box(mesh->vertices);
   const Eigen::Vector3d ref = 0.5 * (box.min() + box.max());
-  std::vector<double> signed_volume(result.components, 0.0);
-  for (std::size_t f = 0; f < polys.size(); ++f) {
-    const Eigen::Vector3d a = to_eigen(points[polys[f][0]]) - ref;
-    const Eigen::Vector3d b = to_eigen(points[polys[f][1]]) - ref;
-    const Eigen::Vector3d c = to_eigen(points[polys[f][2]]) - ref;
-    signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] += a.dot(b.cross(c));
-  }
-
-  // Write back as flips of the input triangles: vertex indices never change.
-  for (std::size_t f = 0; f < polys.size(); ++f) {
-    const bool flip_component =
-        signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] < 0.0;
-    if ((reversed[f] != 0) == flip_component) continue;
-    auto& tri = mesh->triangles[used[f]];
-    std::swap(tri[1], tri[2]);
-    result.reoriented = true;
-  }
+  const std::vector<double> signed_volume =
+      component_volumes(points, soup.polys, fcc, result.components, ref);
+  result.reoriented = write_back_orientation(soup, reversed, fcc, signed_volume, mesh);
   return result;
 }
 
