@@ -152,23 +152,11 @@ void finish_solution(const Setup& s, OptimalSolution* out) {
   }
 }
 
-/// Solves the LP for one pyramid with edge slope k_i = mu_i * slope_factor.
-OptimalSolution solve_pyramid(const Setup& s, double slope_factor) {
-  OptimalSolution out;
+/// The pyramid's edge directions, contact by contact then edge by edge: edge j of
+/// contact i is -n_i + k_i (cos theta_j t1_i + sin theta_j t2_i), k_i = mu_i * slope_factor.
+std::vector<Eigen::Vector3d> pyramid_edges(const Setup& s, double slope_factor) {
   const int n = s.n;
   const int m = s.m;
-  if (s.force_scale == 0.0) {  // zero load: nothing to carry
-    out.feasible = true;
-    out.max_normal_force = 0.0;
-    out.force_O.assign(n, Eigen::Vector3d::Zero());
-    finish_solution(s, &out);
-    return out;
-  }
-  out.force_O.assign(n, Eigen::Vector3d::Constant(kNaN));
-  out.normal_force.assign(n, kNaN);
-  out.tan_phi.assign(n, kNaN);
-
-  // Edge directions, by contact then edge.
   std::vector<Eigen::Vector3d> edge(static_cast<size_t>(n) * m);
   for (int i = 0; i < n; ++i) {
     const double k = s.mu[i] * slope_factor;
@@ -179,14 +167,17 @@ OptimalSolution solve_pyramid(const Setup& s, double slope_factor) {
           k * (std::cos(theta) * s.tangent1_O[i] + std::sin(theta) * s.tangent2_O[i]);
     }
   }
+  return edge;
+}
 
-  // Variables (scaled by 1/force_scale): lambda_ij in columns 1..n*m, t last.
-  // Rows 1..n: sum_j lambda_ij - t <= 0; rows n+1..n+3 force balance;
-  // rows n+4..n+6 moment balance about the centroid, divided by the length scale.
-  LpGuard guard;
-  glp_prob* lp = guard.get();
+/// The LP's columns, objective and row bounds. Variables (scaled by 1/force_scale):
+/// lambda_ij in columns 1..n*m, t last. Rows 1..n: sum_j lambda_ij - t <= 0; rows
+/// n+1..n+3 force balance; rows n+4..n+6 moment balance about the centroid, divided
+/// by the length scale. Returns the column of t.
+int set_up_pyramid_lp(const Setup& s, glp_prob* lp) {
+  const int n = s.n;
   glp_set_obj_dir(lp, GLP_MIN);
-  const int num_lambda = n * m;
+  const int num_lambda = n * s.m;
   const int col_t = num_lambda + 1;
   glp_add_cols(lp, col_t);
   for (int c = 1; c <= col_t; ++c) glp_set_col_bnds(lp, c, GLP_LO, 0.0, 0.0);
@@ -207,7 +198,13 @@ OptimalSolution solve_pyramid(const Setup& s, double slope_factor) {
     glp_set_row_bnds(lp, n + 1 + r, GLP_FX, f_rhs[r], f_rhs[r]);
     glp_set_row_bnds(lp, n + 4 + r, GLP_FX, m_rhs[r], m_rhs[r]);
   }
+  return col_t;
+}
 
+/// The LP's matrix, in the layout set_up_pyramid_lp describes.
+Triplets pyramid_matrix(const Setup& s, const std::vector<Eigen::Vector3d>& edge, int col_t) {
+  const int n = s.n;
+  const int m = s.m;
   Triplets a;
   for (int i = 0; i < n; ++i) {
     a.add(i + 1, col_t, -1.0);
@@ -222,6 +219,30 @@ OptimalSolution solve_pyramid(const Setup& s, double slope_factor) {
       }
     }
   }
+  return a;
+}
+
+/// Solves the LP for one pyramid with edge slope k_i = mu_i * slope_factor.
+OptimalSolution solve_pyramid(const Setup& s, double slope_factor) {
+  OptimalSolution out;
+  const int n = s.n;
+  const int m = s.m;
+  if (s.force_scale == 0.0) {  // zero load: nothing to carry
+    out.feasible = true;
+    out.max_normal_force = 0.0;
+    out.force_O.assign(n, Eigen::Vector3d::Zero());
+    finish_solution(s, &out);
+    return out;
+  }
+  out.force_O.assign(n, Eigen::Vector3d::Constant(kNaN));
+  out.normal_force.assign(n, kNaN);
+  out.tan_phi.assign(n, kNaN);
+
+  const std::vector<Eigen::Vector3d> edge = pyramid_edges(s, slope_factor);
+  LpGuard guard;
+  glp_prob* lp = guard.get();
+  const int col_t = set_up_pyramid_lp(s, lp);
+  Triplets a = pyramid_matrix(s, edge, col_t);
   if (!solve_silently(lp, &a)) return out;
 
   out.feasible = true;
