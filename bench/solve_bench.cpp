@@ -1,19 +1,28 @@
 // Speed of the one-grasp solver and of the GLPK optimal baseline.
 //   build/grasp_bench --benchmark_filter='BM_KumarWaldron/|BM_OptimalLP'
+#include <cstdint>
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
-#include "bench_util.hpp"
 #include "grasp/solve/force_distribution.hpp"
 #include "grasp/solve/optimal.hpp"
+#include "support/test_problems.hpp"
 
 namespace grasp::bench {
 namespace {
 
+using testing::Problem;
+
+// The grasps: seeded (the same pool every run), on a 2-10 cm sphere with exact
+// normals; for n = 2 the load runs through the contact line.
+constexpr std::uint64_t kSeed = 7;
 constexpr int kPool = 1024;
 
 void run_kw(benchmark::State& state, Method method) {
   const int n = static_cast<int>(state.range(0));
-  const std::vector<Problem> pool = random_problems(n, kPool);
+  const std::vector<Problem> pool =
+      testing::random_problems(n, kPool, kSeed, testing::kOnSphere);
   SolveOptions options;
   options.method = method;
   ForceDistribution d;
@@ -35,7 +44,7 @@ BENCHMARK(BM_KumarWaldronMethodII)->DenseRange(3, 4);
 
 void BM_OptimalLP(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const std::vector<Problem> pool = random_problems(n, 64);
+  const std::vector<Problem> pool = testing::random_problems(n, 64, kSeed, testing::kOnSphere);
   size_t i = 0;
   for (auto _ : state) {
     const Problem& p = pool[i++ & 63];

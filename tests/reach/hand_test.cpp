@@ -18,65 +18,13 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/math.hpp"
+#include "support/test_meshes.hpp"
 
 namespace grasp {
 namespace {
 
-// ---------------------------------------------------------------------------
-// Meshes.
-
-/// UV sphere about the origin: `slices` around z, `stacks` from pole to pole
-/// (even, so the equator is a vertex ring). Vertices lie on the sphere, so the
-/// mesh is inscribed: its surface is at most R (1 - cos(pi/slices) cos(pi/(2 stacks)))
-/// inside the true sphere. 2 * slices * (stacks - 1) triangles.
-TriangleMesh uv_sphere(double R, int slices = 32, int stacks = 32) {
-  TriangleMesh m;
-  m.vertices.emplace_back(0.0, 0.0, R);
-  for (int k = 1; k < stacks; ++k) {
-    const double th = kPi * k / stacks;
-    for (int j = 0; j < slices; ++j) {
-      const double ph = 2.0 * kPi * j / slices;
-      m.vertices.emplace_back(R * std::sin(th) * std::cos(ph), R * std::sin(th) * std::sin(ph),
-                              R * std::cos(th));
-    }
-  }
-  m.vertices.emplace_back(0.0, 0.0, -R);
-  const int south = static_cast<int>(m.vertices.size()) - 1;
-  auto v = [&](int k, int j) { return 1 + (k - 1) * slices + (j % slices); };
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({0, v(1, j), v(1, j + 1)});
-  for (int k = 1; k < stacks - 1; ++k)
-    for (int j = 0; j < slices; ++j) {
-      m.triangles.push_back({v(k, j), v(k + 1, j), v(k + 1, j + 1)});
-      m.triangles.push_back({v(k, j), v(k + 1, j + 1), v(k, j + 1)});
-    }
-  for (int j = 0; j < slices; ++j)
-    m.triangles.push_back({south, v(stacks - 1, j + 1), v(stacks - 1, j)});
-  return m;
-}
-
-/// Axis-aligned box about the origin with the given full extents, outward CCW faces.
-TriangleMesh box(double sx, double sy, double sz) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back((i & 1 ? 0.5 : -0.5) * sx, (i & 2 ? 0.5 : -0.5) * sy,
-                            (i & 4 ? 0.5 : -0.5) * sz);
-  // Each face as a quad a,b,c,d counter-clockwise seen from outside.
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6},   // -z, +z
-                           {0, 1, 5, 4}, {2, 6, 7, 3},   // -y, +y
-                           {0, 4, 6, 2}, {1, 3, 7, 5}};  // -x, +x
-  for (const auto& q : quads) {
-    m.triangles.push_back({q[0], q[1], q[2]});
-    m.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return m;
-}
-
-double signed_volume(const TriangleMesh& m) {
-  double v = 0.0;
-  for (const auto& t : m.triangles)
-    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
-  return v;
-}
+using testing::signed_volume;
+using testing::uv_sphere;
 
 // ---------------------------------------------------------------------------
 // Hands and placements.
@@ -147,7 +95,7 @@ TEST(ReachabilityMeshes, SphereAndBoxAreClosedOutwardShapes) {
   const double ideal = 4.0 / 3.0 * kPi * kR * kR * kR;
   EXPECT_GT(signed_volume(s), 0.97 * ideal);
   EXPECT_LT(signed_volume(s), ideal);
-  EXPECT_NEAR(signed_volume(box(0.06, 0.04, 0.1)), 0.06 * 0.04 * 0.1, 1e-15);
+  EXPECT_NEAR(signed_volume(testing::centered_box(Eigen::Vector3d(0.06, 0.04, 0.1))), 0.06 * 0.04 * 0.1, 1e-15);
   EXPECT_LT(kFacetDepth, 5e-4);
 }
 
@@ -346,7 +294,7 @@ TEST_F(ReachabilitySphere, RejectsBadArguments) {
 
 class ReachabilityBox : public ::testing::Test {
  protected:
-  TriangleMesh mesh_ = box(0.06, 0.04, 0.1);
+  TriangleMesh mesh_ = testing::centered_box(Eigen::Vector3d(0.06, 0.04, 0.1));
   HandModel hand_ = test_hand(false);
   const Eigen::Vector3d z_ = Eigen::Vector3d::UnitZ();
   FingerPlacement bottom_ = on_face({0, 0, -0.05}, -z_, -z_);  // a clear second finger

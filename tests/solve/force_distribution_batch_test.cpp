@@ -1,6 +1,7 @@
 // The batched solver against the one-grasp path, field by field.
 #include "grasp/solve/force_distribution_batch.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -13,8 +14,8 @@
 
 #include <gtest/gtest.h>
 
-#include "grasp/common/math.hpp"
 #include "grasp/solve/force_distribution.hpp"
+#include "support/test_problems.hpp"
 
 // Counts heap allocations (every test in this executable goes through these), to check
 // that a sized solve_batch allocates nothing.
@@ -43,102 +44,6 @@ void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); 
 
 namespace grasp {
 namespace {
-
-using Eigen::Vector3d;
-
-struct Grasp {
-  std::vector<Contact> contacts;
-  Wrench load;
-};
-
-// n contacts on a sphere of radius 2-10 cm (plus 20 % radial noise) about a random
-// centre, mu in [0.2, 1], a random force through a random point plus a random couple.
-Grasp random_grasp(std::mt19937_64& rng, int n) {
-  std::uniform_real_distribution<double> U(-1.0, 1.0), R(0.02, 0.1), M(0.2, 1.0);
-  auto unit = [&] {
-    Vector3d v;
-    do v = Vector3d(U(rng), U(rng), U(rng));
-    while (v.norm() < 0.1 || v.norm() > 1.0);
-    return Vector3d(v.normalized());
-  };
-  Grasp p;
-  const double r = R(rng);
-  const Vector3d centre = 0.2 * Vector3d(U(rng), U(rng), U(rng));
-  for (int i = 0; i < n; ++i) {
-    Contact c;
-    c.p_OC = centre + r * unit() * (1.0 + 0.2 * U(rng));
-    c.mu = M(rng);
-    p.contacts.push_back(c);
-  }
-  p.load.force_O = 10.0 * Vector3d(U(rng), U(rng), U(rng));
-  p.load.p_OP = centre + r * Vector3d(U(rng), U(rng), U(rng));
-  p.load.couple_O = 5.0 * r * Vector3d(U(rng), U(rng), U(rng));
-  return p;
-}
-
-// Deliberately degenerate or ill-conditioned grasps, cycling through kinds.
-Grasp degenerate_grasp(std::mt19937_64& rng, int n, int kind) {
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  Grasp p = random_grasp(rng, n);
-  const Vector3d centre = p.contacts[0].p_OC;
-  switch (kind % 9) {
-    case 0:  // pure couple
-      p.load.force_O.setZero();
-      break;
-    case 1:  // zero load
-      p.load.force_O.setZero();
-      p.load.p_OP.setZero();
-      p.load.couple_O.setZero();
-      break;
-    case 2: {  // collinear contacts
-      const Vector3d dir = Vector3d(U(rng), U(rng), U(rng)).normalized();
-      for (int i = 0; i < n; ++i) p.contacts[i].p_OC = centre + 0.03 * (i + 0.3 * U(rng)) * dir;
-      break;
-    }
-    case 3: {  // collinear contacts, load through their line and along it
-      const Vector3d dir = Vector3d(U(rng), U(rng), U(rng)).normalized();
-      for (int i = 0; i < n; ++i) p.contacts[i].p_OC = centre + 0.03 * (i + 0.3 * U(rng)) * dir;
-      p.load.force_O = 5.0 * dir;
-      p.load.p_OP = centre;
-      p.load.couple_O = 0.1 * dir;
-      break;
-    }
-    case 4: {  // nearly a pure couple: |F| L ~ 1e-11 |M|
-      p.load.force_O *= 1e-11;
-      break;
-    }
-    case 5: {  // the wrench axis nearly in the plane of coplanar contacts (thin projection)
-      const Vector3d nrm = Vector3d(U(rng), U(rng), U(rng)).normalized();
-      const Vector3d t1 = nrm.unitOrthogonal(), t2 = nrm.cross(t1);
-      for (int i = 0; i < n; ++i) {
-        const double a = 2 * kPi * (i + 0.3 * U(rng)) / n;
-        p.contacts[i].p_OC = centre + 0.05 * (std::cos(a) * t1 + std::sin(a) * t2);
-      }
-      const double tilt = std::pow(10.0, -1.0 - 11.0 * (0.5 + 0.5 * U(rng)));  // 1e-1..1e-12
-      p.load.force_O = 8.0 * (t1 + tilt * nrm);
-      break;
-    }
-    case 6: {  // a contact at the centroid of the others
-      Vector3d sum = Vector3d::Zero();
-      for (int i = 0; i + 1 < n; ++i) sum += p.contacts[i].p_OC;
-      p.contacts[n - 1].p_OC = sum / (n - 1);
-      break;
-    }
-    case 7: {  // a force along one contact's centroid direction (tangential part ~ 0)
-      Vector3d O = Vector3d::Zero();
-      for (const Contact& c : p.contacts) O += c.p_OC;
-      O /= n;
-      p.load.force_O = 3.0 * (p.contacts[0].p_OC - O).normalized();
-      p.load.p_OP = O;
-      p.load.couple_O.setZero();
-      break;
-    }
-    case 8:  // very slippery fingers: large squeeze forces
-      for (Contact& c : p.contacts) c.mu = 1e-3 * (1.5 + U(rng));
-      break;
-  }
-  return p;
-}
 
 struct Compare {
   long values = 0;
@@ -211,29 +116,11 @@ Compare compare_with_one_grasp(const GraspBatch& batch, Interaction interaction,
   return cmp;
 }
 
-GraspBatch make_batch(int n, std::size_t random_count, std::size_t degenerate_count,
-                      unsigned seed) {
-  std::mt19937_64 rng(seed);
-  GraspBatch batch;
-  batch.resize(n, random_count + degenerate_count);
-  for (std::size_t g = 0; g < batch.count; ++g) {
-    Grasp p = g < random_count ? random_grasp(rng, n)
-                               : degenerate_grasp(rng, n, static_cast<int>(g - random_count));
-    if (n == 2 && g < random_count && g % 2 == 1) {
-      // Half the two-contact grasps carry a load through their line: feasible.
-      p.load.p_OP = 0.5 * (p.contacts[0].p_OC + p.contacts[1].p_OC);
-      p.load.couple_O.setZero();
-    }
-    batch.set(g, p.contacts.data(), p.load);
-  }
-  return batch;
-}
-
 class EveryN : public ::testing::TestWithParam<int> {};
 
 TEST_P(EveryN, MatchesTheOneGraspPathOnRandomAndDegenerateGrasps) {
   const int n = GetParam();
-  const GraspBatch batch = make_batch(n, 4000, 900, 1000 + n);
+  const GraspBatch batch = testing::make_batch(n, 4000, 900, 1000 + n);
   std::size_t fallbacks = 0;
   const Compare cmp = compare_with_one_grasp(batch, Interaction::kCentroid, &fallbacks);
   EXPECT_EQ(cmp.disagreements, 0) << cmp.disagreements << " of " << cmp.values
@@ -251,7 +138,7 @@ class UpToFour : public ::testing::TestWithParam<int> {};
 
 TEST_P(UpToFour, MatchesThePaperInteraction) {
   const int n = GetParam();
-  const GraspBatch batch = make_batch(n, 2000, 300, 2000 + n);
+  const GraspBatch batch = testing::make_batch(n, 2000, 300, 2000 + n);
   const Compare cmp = compare_with_one_grasp(batch, Interaction::kPaper);
   EXPECT_EQ(cmp.disagreements, 0) << cmp.disagreements << " of " << cmp.values
                                   << " values disagree; first: " << cmp.first;
@@ -268,9 +155,8 @@ TEST(ForceDistributionBatch, TwoContactsThroughTheirLineAreFeasible) {
   GraspBatch batch;
   batch.resize(2, 200);
   for (std::size_t g = 0; g < batch.count; ++g) {
-    Grasp p = random_grasp(rng, 2);
-    p.load.p_OP = 0.5 * (p.contacts[0].p_OC + p.contacts[1].p_OC);
-    p.load.couple_O.setZero();
+    testing::Problem p = testing::random_problem(rng, 2);
+    testing::load_through_contact_line(&p);
     batch.set(g, p.contacts.data(), p.load);
   }
   const Compare cmp = compare_with_one_grasp(batch, Interaction::kCentroid);
@@ -283,20 +169,10 @@ TEST(ForceDistributionBatch, TwoContactsThroughTheirLineAreFeasible) {
 }
 
 TEST(ForceDistributionBatch, PapersHexNutExample) {
-  std::vector<Contact> cs;
-  for (double deg : {-30.0, 210.0, 90.0}) {
-    const double t = deg * kPi / 180.0;
-    Contact c;
-    c.p_OC = 0.025 * Vector3d(std::cos(t), std::sin(t), 0.0);
-    c.mu = 0.25;
-    cs.push_back(c);
-  }
-  Wrench load;
-  load.force_O = Vector3d(0, 0, 10);
-  load.couple_O = Vector3d(0, 0, 1);
+  const std::vector<Contact> cs = testing::hex_nut_contacts();
   GraspBatch batch;
   batch.resize(3, 1);
-  batch.set(0, cs.data(), load);
+  batch.set(0, cs.data(), testing::hex_nut_load());
   GraspBatchResult r;
   solve_batch(batch, &r);
   ASSERT_EQ(r.feasible[0], 1);
@@ -312,7 +188,7 @@ TEST(ForceDistributionBatch, PapersHexNutExample) {
 }
 
 TEST(ForceDistributionBatch, SizedResultIsReusedWithoutAllocating) {
-  const GraspBatch batch = make_batch(4, 500, 20, 77);
+  const GraspBatch batch = testing::make_batch(4, 500, 20, 77);
   GraspBatchResult r;
   solve_batch(batch, &r);
   const double* fx = r.Fx.data();
@@ -339,11 +215,11 @@ TEST(ForceDistributionBatch, RejectsBadSizesAndInvalidGrasps) {
   GraspBatch batch;
   EXPECT_THROW(batch.resize(1, 4), std::invalid_argument);
   EXPECT_THROW(batch.resize(9, 4), std::invalid_argument);
-  batch = make_batch(3, 4, 0, 3);
+  batch = testing::make_batch(3, 4, 0, 3);
   batch.mu.pop_back();
   GraspBatchResult r;
   EXPECT_THROW(solve_batch(batch, &r), std::invalid_argument);
-  batch = make_batch(3, 4, 0, 3);
+  batch = testing::make_batch(3, 4, 0, 3);
   EXPECT_NO_THROW(validate_batch(batch));
   batch.mu[batch.at(2, 1)] = -1.0;
   try {

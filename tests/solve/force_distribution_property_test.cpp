@@ -8,6 +8,7 @@
 
 #include "grasp/solve/force_distribution.hpp"
 #include "grasp/solve/optimal.hpp"
+#include "support/test_problems.hpp"
 #include "support/test_util.hpp"
 
 namespace grasp {
@@ -17,8 +18,8 @@ using Eigen::Matrix3d;
 using Eigen::MatrixXd;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
+using testing::Problem;
 using testing::random_problem;
-using testing::RandomProblem;
 
 constexpr int kTrials = 2000;
 
@@ -29,7 +30,7 @@ Matrix3d random_rotation(std::mt19937_64& rng) {
 }
 
 // Relative equilibrium residual recomputed independently of the solver.
-double residual(const RandomProblem& p, const ForceDistribution& d) {
+double residual(const Problem& p, const ForceDistribution& d) {
   Vector3d sumF = Vector3d::Zero(), sumM = Vector3d::Zero();
   double L2 = 0;
   for (int i = 0; i < d.n; ++i) {
@@ -63,7 +64,7 @@ TEST_P(EveryOption, EquilibriumAndFrictionBoundHoldOnRandomGrasps) {
   int at_mu = 0;
   for (int t = 0; t < trials; ++t) {
     const int n = 2 + t % 7;
-    RandomProblem p = random_problem(rng, n);
+    Problem p = random_problem(rng, n);
     if (n == 2) {  // two contacts carry only loads with no moment about their line
       p.load.p_OP = 0.5 * (p.contacts[0].p_OC + p.contacts[1].p_OC);
       p.load.couple_O.setZero();
@@ -109,7 +110,7 @@ TEST(ForceDistributionProperty, MethodIPlanarForcesArePseudoInverseOfEq2AndMeetE
   std::mt19937_64 rng(77);
   for (int t = 0; t < kTrials; ++t) {
     const int n = 3 + t % 6;
-    const RandomProblem p = random_problem(rng, n);
+    const Problem p = random_problem(rng, n);
     const ForceDistribution d = solve_force_distribution(p.contacts, p.load);
     ASSERT_TRUE(d.feasible);
     const Matrix3d R = d.R_OB;
@@ -146,7 +147,7 @@ TEST(ForceDistributionProperty, MethodIIIsTheMinimumNormSolutionOfEq9) {
   o.method = Method::kII;
   for (int t = 0; t < kTrials; ++t) {
     const int n = 3 + t % 6;
-    const RandomProblem p = random_problem(rng, n);
+    const Problem p = random_problem(rng, n);
     const ForceDistribution d = solve_force_distribution(p.contacts, p.load, o);
     ASSERT_TRUE(d.feasible);
     MatrixXd G = MatrixXd::Zero(5, 2 * n);
@@ -183,14 +184,14 @@ TEST(ForceDistributionProperty, InvariantUnderRigidMotionAndReordering) {
       // invariant under reordering; the other n > 4 variants are.
       o.interaction = n <= 4 ? Interaction::kPaper
                              : (t % 2 ? Interaction::kCombinatorial : Interaction::kCentroid);
-      const RandomProblem p = random_problem(rng, n);
+      const Problem p = random_problem(rng, n);
       const ForceDistribution d = solve_force_distribution(p.contacts, p.load, o);
       ASSERT_TRUE(d.feasible);
 
       // Move the whole problem rigidly: forces rotate with it.
       const Matrix3d Q = random_rotation(rng);
       const Vector3d shift(U(rng), U(rng), U(rng));
-      RandomProblem moved = p;
+      Problem moved = p;
       for (Contact& c : moved.contacts) {
         c.p_OC = Q * c.p_OC + shift;
         c.normal_O = Q * c.normal_O;
@@ -205,7 +206,7 @@ TEST(ForceDistributionProperty, InvariantUnderRigidMotionAndReordering) {
       std::vector<int> perm(n);
       std::iota(perm.begin(), perm.end(), 0);
       std::shuffle(perm.begin(), perm.end(), rng);
-      RandomProblem shuffled = p;
+      Problem shuffled = p;
       for (int i = 0; i < n; ++i) shuffled.contacts[i] = p.contacts[perm[i]];
       const ForceDistribution ds = solve_force_distribution(shuffled.contacts, shuffled.load, o);
       ASSERT_TRUE(ds.feasible);
@@ -232,7 +233,7 @@ TEST(ForceDistributionProperty, LpOptimumNeverExceedsKumarWaldronWhenItMeetsTheT
   int compared = 0;
   for (int t = 0; t < 400; ++t) {
     const int n = 3 + t % 4;
-    RandomProblem p = random_problem(rng, n);
+    Problem p = random_problem(rng, n);
     if (t % 2 == 0) {
       // Normals through the centroid: the paper's assumption holds exactly.
       Vector3d O = Vector3d::Zero();

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "grasp/common/math.hpp"
+#include "support/test_problems.hpp"
 #include "support/test_util.hpp"
 
 namespace grasp {
@@ -15,6 +15,10 @@ namespace {
 
 using Eigen::Vector3d;
 using testing::CompareVectors;
+using testing::hex_nut_contacts;
+using testing::hex_nut_load;
+using testing::sphere_contacts;
+using testing::sphere_load;
 
 Contact make_contact(const Vector3d& p, const Vector3d& n, double mu) {
   Contact c;
@@ -32,23 +36,8 @@ Wrench make_load(const Vector3d& f, const Vector3d& p, const Vector3d& c) {
   return w;
 }
 
-// Example (a): an exact hexagon of radius 25 mm, contacts at -30, 210 and 90 deg.
-std::vector<Contact> hex_nut_exact() {
-  std::vector<Contact> cs;
-  for (double deg : {-30.0, 210.0, 90.0}) {
-    const double t = deg * kPi / 180.0;
-    const Vector3d dir(std::cos(t), std::sin(t), 0.0);
-    cs.push_back(make_contact(0.025 * dir, dir, 0.25));
-  }
-  return cs;
-}
-
-Wrench hex_nut_load() {
-  return make_load(Vector3d(0, 0, 10), Vector3d::Zero(), Vector3d(0, 0, 1));
-}
-
 TEST(ForceDistribution, HexNutExactHexagonGivesThePapersForces) {
-  const ForceDistribution d = solve_force_distribution(hex_nut_exact(), hex_nut_load());
+  const ForceDistribution d = solve_force_distribution(hex_nut_contacts(), hex_nut_load());
   ASSERT_TRUE(d.feasible) << d;
   // Closed forms: F_it = c/(n I) * 25 mm = 13.33 N, F_z = 10/3 N, and
   // |F_iI| = |F_i,eq| / mu since F_i,eq is perpendicular to e_i.
@@ -104,18 +93,6 @@ TEST(ForceDistribution, HexNutPrintedCoordinatesMatchThePrintedTable) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(d.contacts[i].tan_phi_predicted, 0.25, 1e-3);
 }
 
-std::vector<Contact> sphere_contacts() {
-  std::vector<Contact> cs;
-  for (const Vector3d& p : {Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1),
-                            Vector3d(-.5774, -.5774, -.5774)})
-    cs.push_back(make_contact(p, p.normalized(), 0.25));
-  return cs;
-}
-
-Wrench sphere_load() {
-  return make_load(Vector3d(1, 1, 1), Vector3d(0.5, 1, 0.5), Vector3d(0, 0, 1));
-}
-
 TEST(ForceDistribution, SphereExampleMatchesThePaperAndNotes) {
   const ForceDistribution d = solve_force_distribution(sphere_contacts(), sphere_load());
   ASSERT_TRUE(d.feasible) << d;
@@ -141,8 +118,8 @@ TEST(ForceDistribution, SphereExampleMatchesThePaperAndNotes) {
 TEST(ForceDistribution, MethodIIEqualsMethodIForPlanarGrips) {
   SolveOptions o2;
   o2.method = Method::kII;
-  const ForceDistribution d1 = solve_force_distribution(hex_nut_exact(), hex_nut_load());
-  const ForceDistribution d2 = solve_force_distribution(hex_nut_exact(), hex_nut_load(), o2);
+  const ForceDistribution d1 = solve_force_distribution(hex_nut_contacts(), hex_nut_load());
+  const ForceDistribution d2 = solve_force_distribution(hex_nut_contacts(), hex_nut_load(), o2);
   ASSERT_TRUE(d2.feasible);
   for (int i = 0; i < 3; ++i)
     EXPECT_TRUE(CompareVectors(d1.contacts[i].force_O, d2.contacts[i].force_O, 1e-12));
@@ -195,7 +172,7 @@ TEST(ForceDistribution, ContactAtTheCentroidIsInfeasible) {
 }
 
 TEST(ForceDistribution, PureCoupleRunsTheAxisThroughTheCentroid) {
-  std::vector<Contact> cs = hex_nut_exact();
+  std::vector<Contact> cs = hex_nut_contacts();
   const Wrench twist = make_load(Vector3d::Zero(), Vector3d(5, 5, 5), Vector3d(0.3, -0.2, 1.0));
   const ForceDistribution d = solve_force_distribution(cs, twist);
   ASSERT_TRUE(d.feasible) << d;
@@ -209,7 +186,7 @@ TEST(ForceDistribution, PureCoupleRunsTheAxisThroughTheCentroid) {
 
 TEST(ForceDistribution, ZeroLoadNeedsNoForce) {
   const ForceDistribution d = solve_force_distribution(
-      hex_nut_exact(), make_load(Vector3d::Zero(), Vector3d(1, 2, 3), Vector3d::Zero()));
+      hex_nut_contacts(), make_load(Vector3d::Zero(), Vector3d(1, 2, 3), Vector3d::Zero()));
   ASSERT_TRUE(d.feasible);
   EXPECT_EQ(d.axis.kind, WrenchKind::kZero);
   EXPECT_EQ(d.scale, 0.0);
@@ -221,7 +198,7 @@ TEST(ForceDistribution, ZeroLoadNeedsNoForce) {
 }
 
 TEST(ForceDistribution, MissingNormalLeavesActualFrictionUnknown) {
-  std::vector<Contact> cs = hex_nut_exact();
+  std::vector<Contact> cs = hex_nut_contacts();
   cs[1].normal_O = Vector3d::Constant(kNaN);
   const ForceDistribution d = solve_force_distribution(cs, hex_nut_load());
   ASSERT_TRUE(d.feasible);
@@ -233,7 +210,7 @@ TEST(ForceDistribution, MissingNormalLeavesActualFrictionUnknown) {
 
 TEST(ForceDistribution, FingerThatMustPullHasNoFrictionAngle) {
   // The true normal points the wrong way: the finger would have to pull.
-  std::vector<Contact> cs = hex_nut_exact();
+  std::vector<Contact> cs = hex_nut_contacts();
   cs[0].normal_O = -cs[0].normal_O;
   const ForceDistribution d = solve_force_distribution(cs, hex_nut_load());
   ASSERT_TRUE(d.feasible);
@@ -270,7 +247,7 @@ TEST(ForceDistribution, InteractionVariantsForFiveOrMoreFingersMeetEq20) {
   int lp_better_or_equal = 0, trials = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 5 + trial % 4;
-    const testing::RandomProblem p = testing::random_problem(rng, n);
+    const testing::Problem p = testing::random_problem(rng, n);
     double largest[4] = {0, 0, 0, 0};
     int k = 0;
     for (Interaction in : {Interaction::kPaper, Interaction::kCombinatorial, Interaction::kLp,
@@ -297,7 +274,7 @@ TEST(ForceDistribution, InteractionVariantsForFiveOrMoreFingersMeetEq20) {
 }
 
 TEST(ForceDistribution, ValidateNamesTheOffendingField) {
-  std::vector<Contact> cs = hex_nut_exact();
+  std::vector<Contact> cs = hex_nut_contacts();
   auto expect_message = [&](const std::vector<Contact>& c, const Wrench& w, const char* needle) {
     try {
       validate_problem(c.data(), static_cast<int>(c.size()), w);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/math.hpp"
+#include "support/test_problems.hpp"
 
 namespace grasp {
 namespace {
@@ -20,48 +21,10 @@ constexpr double kHexNutOptimum = 54.975;
 /// NOTES.md: the optimum of example (b) is "about 3.26" [N].
 constexpr double kSphereOptimum = 3.26;
 
-std::vector<Contact> hex_nut_contacts() {
-  std::vector<Contact> contacts;
-  for (double deg : {-30.0, 210.0, 90.0}) {
-    const double a = deg * kPi / 180.0;
-    Contact c;
-    c.p_OC = 0.025 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-    c.normal_O = c.p_OC.normalized();
-    c.mu = 0.25;
-    contacts.push_back(c);
-  }
-  return contacts;
-}
-
-Wrench hex_nut_load() {
-  Wrench w;
-  w.force_O = Eigen::Vector3d(0.0, 0.0, 10.0);
-  w.p_OP = Eigen::Vector3d::Zero();
-  w.couple_O = Eigen::Vector3d(0.0, 0.0, 1.0);
-  return w;
-}
-
-std::vector<Contact> sphere_contacts() {
-  std::vector<Contact> contacts;
-  for (const Eigen::Vector3d& p :
-       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1),
-        Eigen::Vector3d(-.5774, -.5774, -.5774)}) {
-    Contact c;
-    c.p_OC = p;
-    c.normal_O = p.normalized();
-    c.mu = 0.25;
-    contacts.push_back(c);
-  }
-  return contacts;
-}
-
-Wrench sphere_load() {
-  Wrench w;
-  w.force_O = Eigen::Vector3d(1.0, 1.0, 1.0);
-  w.p_OP = Eigen::Vector3d(0.5, 1.0, 0.5);
-  w.couple_O = Eigen::Vector3d(0.0, 0.0, 1.0);
-  return w;
-}
+using testing::hex_nut_contacts;
+using testing::hex_nut_load;
+using testing::sphere_contacts;
+using testing::sphere_load;
 
 /// Relative equilibrium residual about the contact centroid, as in
 /// ForceDistribution::residual_relative.

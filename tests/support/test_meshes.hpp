@@ -1,34 +1,45 @@
 #pragma once
-// Small closed, outward-oriented meshes built in the tests themselves.
+/// @file
+/// Small closed, outward-oriented meshes (counter-clockwise seen from outside) for
+/// the tests and the benchmarks, so that expected values are analytic. All in
+/// metres, in the object frame O.
 
-#include <cmath>
+#include <Eigen/Core>
 
-#include "grasp/common/math.hpp"
 #include "grasp/mesh/mesh.hpp"
 
 namespace grasp::testing {
 
-/// A closed prism over a regular k-gon of circumradius r, z in [-h/2, h/2].
-/// The first vertex sits at angle `phase` [rad].
-inline TriangleMesh make_prism(int k, double r, double h, double phase = 0.0) {
-  TriangleMesh m;
-  for (int s = 0; s < 2; ++s)
-    for (int i = 0; i < k; ++i) {
-      const double t = phase + 2.0 * kPi * i / k;
-      m.vertices.emplace_back(r * std::cos(t), r * std::sin(t), s == 0 ? -h / 2 : h / 2);
-    }
-  const int bottom = static_cast<int>(m.vertices.size());
-  m.vertices.emplace_back(0, 0, -h / 2);
-  const int top = bottom + 1;
-  m.vertices.emplace_back(0, 0, h / 2);
-  for (int i = 0; i < k; ++i) {
-    const int j = (i + 1) % k;
-    m.triangles.push_back({i, j, k + j});  // side, counter-clockwise from outside
-    m.triangles.push_back({i, k + j, k + i});
-    m.triangles.push_back({bottom, j, i});
-    m.triangles.push_back({top, k + i, k + j});
-  }
-  return m;
-}
+/// A closed prism over a regular k-gon of circumradius r [m], z in [-h/2, h/2].
+/// The first vertex sits at angle `phase` [rad]. Vertices: the bottom ring, the top
+/// ring, then the bottom and top cap centres; 4 k triangles (side quads split along
+/// bottom i to top i + 1, caps as fans). Large k makes a cylinder.
+TriangleMesh make_prism(int k, double r, double h, double phase = 0.0);
+
+/// UV sphere of the given radius [m] about `centre`: `slices` longitudes around z,
+/// `stacks` latitude bands from pole to pole (even stacks put a vertex ring on the
+/// equator). The poles are single vertices, vertex 0 the north pole. Every vertex
+/// lies on the sphere, so the mesh is inscribed: its facets are at most
+/// radius (1 - cos(pi / slices) cos(pi / (2 stacks))) inside it.
+/// 2 slices (stacks - 1) triangles.
+TriangleMesh uv_sphere(double radius, int slices, int stacks,
+                       const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
+
+/// The axis-aligned box [lo, hi] [m], 8 vertices (vertex i has x = hi.x iff bit 0 of
+/// i is set, y by bit 1, z by bit 2) and 12 triangles: triangles 2k and 2k + 1 form
+/// face k, in the order -x, +x, -y, +y, -z, +z.
+TriangleMesh make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+/// make_box centred on the origin with full extents `size` [m].
+TriangleMesh centered_box(const Eigen::Vector3d& size);
+
+/// The paper's hex nut of example (a) as a solid: a hexagonal prism whose flats
+/// are 25 mm from the z axis (corners 25 / cos(30 deg) mm), 10 mm high, z in
+/// [-5, 5] mm, a corner on +x. (meshes/hex_nut.obj also has a hole.)
+TriangleMesh hex_nut();
+
+/// Signed volume by tetrahedra from the origin [m^3]: positive for a closed
+/// outward mesh. Independent of mass_properties.
+double signed_volume(const TriangleMesh& mesh);
 
 }  // namespace grasp::testing

@@ -16,81 +16,17 @@
 #include <gtest/gtest.h>
 
 #include "grasp/common/math.hpp"
+#include "support/test_meshes.hpp"
 
 namespace grasp {
 namespace {
 
-/// Axis-aligned box [lo, hi], 12 triangles, counter-clockwise seen from outside.
-/// Triangles 2k and 2k+1 form face k, in the order -x, +x, -y, +y, -z, +z.
-TriangleMesh make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
-                            (i & 4) ? hi.z() : lo.z());
-  // Each face as a quad a, b, c, d counter-clockwise from outside.
-  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-  for (const auto& q : quads) {
-    m.triangles.push_back({q[0], q[1], q[2]});
-    m.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return m;
-}
+using testing::make_box;
+using testing::make_prism;
+using testing::uv_sphere;
 
 /// The 0.06 x 0.04 x 0.1 m box centred at the origin.
-TriangleMesh centered_box() {
-  return make_box(Eigen::Vector3d(-0.03, -0.02, -0.05), Eigen::Vector3d(0.03, 0.02, 0.05));
-}
-
-/// UV sphere: `stacks` latitude bands, `slices` longitudes, poles as single vertices.
-/// 2 * slices * (stacks - 1) triangles, all vertices at distance r from the centre.
-TriangleMesh make_uv_sphere(const Eigen::Vector3d& centre, double r, int stacks, int slices) {
-  TriangleMesh m;
-  m.vertices.push_back(centre + Eigen::Vector3d(0, 0, r));  // north pole: 0
-  for (int i = 1; i < stacks; ++i) {
-    const double theta = kPi * i / stacks;
-    for (int j = 0; j < slices; ++j) {
-      const double phi = 2 * kPi * j / slices;
-      m.vertices.push_back(centre + r * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
-                                                        std::sin(theta) * std::sin(phi),
-                                                        std::cos(theta)));
-    }
-  }
-  const int south = static_cast<int>(m.vertices.size());
-  m.vertices.push_back(centre + Eigen::Vector3d(0, 0, -r));
-  const auto ring = [&](int i, int j) { return 1 + (i - 1) * slices + (j % slices); };
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
-  for (int i = 1; i + 1 < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
-      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
-    }
-  for (int j = 0; j < slices; ++j)
-    m.triangles.push_back({south, ring(stacks - 1, j + 1), ring(stacks - 1, j)});
-  return m;
-}
-
-/// Cylinder about the z axis, z in [-h/2, h/2], a regular n-gon of circumradius r;
-/// caps as fans about a centre vertex. 4n triangles.
-TriangleMesh make_cylinder(double r, double h, int n) {
-  TriangleMesh m;
-  for (int j = 0; j < n; ++j) {
-    const double phi = 2 * kPi * j / n;
-    m.vertices.emplace_back(r * std::cos(phi), r * std::sin(phi), -h / 2);  // 2j
-    m.vertices.emplace_back(r * std::cos(phi), r * std::sin(phi), h / 2);   // 2j + 1
-  }
-  const int bottom = 2 * n, top = 2 * n + 1;
-  m.vertices.emplace_back(0, 0, -h / 2);
-  m.vertices.emplace_back(0, 0, h / 2);
-  for (int j = 0; j < n; ++j) {
-    const int b0 = 2 * j, t0 = 2 * j + 1, b1 = 2 * ((j + 1) % n), t1 = b1 + 1;
-    m.triangles.push_back({b0, b1, t1});
-    m.triangles.push_back({b0, t1, t0});
-    m.triangles.push_back({bottom, b1, b0});
-    m.triangles.push_back({top, t0, t1});
-  }
-  return m;
-}
+TriangleMesh centered_box() { return testing::centered_box(Eigen::Vector3d(0.06, 0.04, 0.1)); }
 
 void flip_all(TriangleMesh* m) {
   for (auto& t : m->triangles) std::swap(t[1], t[2]);
@@ -223,8 +159,8 @@ TEST(SurfaceCheck, NonManifoldEdgeDoesNotCrash) {
 }
 
 TEST(SurfaceCheck, TwoSpheresAreTwoComponents) {
-  TriangleMesh m = make_uv_sphere(Eigen::Vector3d(0, 0, 0), 0.01, 8, 12);
-  const TriangleMesh other = make_uv_sphere(Eigen::Vector3d(0.1, 0, 0), 0.02, 8, 12);
+  TriangleMesh m = uv_sphere(0.01, 12, 8);
+  const TriangleMesh other = uv_sphere(0.02, 12, 8, Eigen::Vector3d(0.1, 0, 0));
   const int n = static_cast<int>(m.vertices.size());
   m.vertices.insert(m.vertices.end(), other.vertices.begin(), other.vertices.end());
   for (auto t : other.triangles) {
@@ -278,7 +214,7 @@ TEST(SurfaceMass, BoxIsExact) {
 TEST(SurfaceMass, SphereWithinDiscretisationBounds) {
   const Eigen::Vector3d centre(0.1, -0.2, 0.05);
   const double r = 0.04;
-  const TriangleMesh s = make_uv_sphere(centre, r, 24, 44);
+  const TriangleMesh s = uv_sphere(r, 44, 24, centre);
   ASSERT_EQ(s.triangles.size(), 2024u);
   const MassProperties mp = mass_properties(s);
   // The polyhedron's own volume, by a different formula.
@@ -295,7 +231,7 @@ TEST(SurfaceMass, SphereWithinDiscretisationBounds) {
 TEST(SurfaceMass, CylinderIsThePrismVolume) {
   const double r = 0.03, h = 0.08;
   const int n = 64;
-  const MassProperties mp = mass_properties(make_cylinder(r, h, n));
+  const MassProperties mp = mass_properties(make_prism(n, r, h));
   const double prism = 0.5 * n * r * r * std::sin(2 * kPi / n) * h;  // regular n-gon prism
   EXPECT_NEAR(mp.volume, prism, 1e-12 * prism);
   EXPECT_LT(mp.volume, kPi * r * r * h);
@@ -346,7 +282,7 @@ TEST(SurfaceSample, BoxFacesAreHitInProportionToArea) {
 }
 
 TEST(SurfaceSample, SphereNormalsPointOutward) {
-  const Surface s(make_uv_sphere(Eigen::Vector3d::Zero(), 0.04, 24, 44));
+  const Surface s(uv_sphere(0.04, 44, 24));
   std::mt19937_64 rng(99);
   double worst = 1.0;
   for (const SurfacePoint& p : s.sample(5000, rng)) {
@@ -359,7 +295,7 @@ TEST(SurfaceSample, SphereNormalsPointOutward) {
 }
 
 TEST(SurfaceSample, SameSeedSameSamplesOtherSeedOtherSamples) {
-  const Surface s(make_uv_sphere(Eigen::Vector3d::Zero(), 0.04, 24, 44));
+  const Surface s(uv_sphere(0.04, 44, 24));
   std::mt19937_64 a(2024), b(2024), c(2025);
   const auto sa = s.sample(500, a), sb = s.sample(500, b), sc = s.sample(500, c);
   ASSERT_EQ(sa.size(), sb.size());
@@ -423,7 +359,7 @@ TEST(SurfaceRay, FromOutsideAndTMin) {
 
 TEST(SurfaceRay, SphereHitsAreOnTheSphere) {
   const double r = 0.04;
-  const Surface s(make_uv_sphere(Eigen::Vector3d::Zero(), r, 24, 44));
+  const Surface s(uv_sphere(r, 44, 24));
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g;  // only to pick test directions
   for (int i = 0; i < 200; ++i) {
@@ -442,7 +378,7 @@ TEST(SurfaceRay, SphereHitsAreOnTheSphere) {
 TEST(SurfaceSlice, CylinderAtZeroIsOneClosedPolyline) {
   const double r = 0.03;
   const int n = 64;
-  const Surface s(make_cylinder(r, 0.08, n));
+  const Surface s(make_prism(n, r, 0.08));
   const auto lines = s.slice(Eigen::Vector3d::UnitZ(), 0.0);
   ASSERT_EQ(lines.size(), 1u);
   const auto& l = lines[0];
@@ -462,7 +398,7 @@ TEST(SurfaceSlice, CylinderAtZeroIsOneClosedPolyline) {
 }
 
 TEST(SurfaceSlice, TiltedAndMissingPlanes) {
-  const Surface s(make_uv_sphere(Eigen::Vector3d::Zero(), 0.04, 24, 44));
+  const Surface s(uv_sphere(0.04, 44, 24));
   // n need not be unit: 2 (x + y) = 0.02 is the plane at distance 0.01 / sqrt(2).
   const auto lines = s.slice(Eigen::Vector3d(2, 2, 0), 0.02);
   ASSERT_EQ(lines.size(), 1u);
@@ -499,7 +435,7 @@ TEST(SurfaceContains, BoxAndSphere) {
   EXPECT_TRUE(box.contains(Eigen::Vector3d(0, 0, 0.01)));
   EXPECT_TRUE(box.contains(Eigen::Vector3d(-0.03 + 1e-9, 0.02 - 1e-9, 0)));
 
-  const Surface sphere(make_uv_sphere(Eigen::Vector3d::Zero(), 0.04, 24, 44));
+  const Surface sphere(uv_sphere(0.04, 44, 24));
   EXPECT_TRUE(sphere.contains(Eigen::Vector3d::Zero()));
   EXPECT_TRUE(sphere.contains(Eigen::Vector3d(0.02, -0.02, 0.02)));
   EXPECT_FALSE(sphere.contains(Eigen::Vector3d(0.05, 0, 0)));
@@ -530,7 +466,7 @@ TEST(SurfaceContains, NestedShellsCountByWindingNumber) {
 }
 
 TEST(SurfaceThreads, ConcurrentQueriesMatchSerial) {
-  const Surface s(make_uv_sphere(Eigen::Vector3d::Zero(), 0.04, 24, 44));
+  const Surface s(uv_sphere(0.04, 44, 24));
   std::mt19937_64 rng(3);
   std::vector<Eigen::Vector3d> pts;
   for (const SurfacePoint& p : s.sample(400, rng)) pts.push_back(p.p_OS * 1.3);
