@@ -102,6 +102,12 @@ if(GRASP_BUILD_TESTS)
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(grasp_tests PRIVATE GRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
+  # The allocation-counting tests replace the global operator new, which would
+  # apply to every test in grasp_tests: they get an executable of their own.
+  file(GLOB GRASP_ALLOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/alloc/*_test.cpp)
+  add_executable(grasp_alloc_tests ${GRASP_ALLOC_TEST_SOURCES})
+  target_link_libraries(grasp_alloc_tests PRIVATE grasp_test_support GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(grasp_alloc_tests DISCOVERY_TIMEOUT 60)
 
   # End-to-end tests of the executable: exit codes, messages, atomic output.
   foreach(cli solve plan batch)

@@ -2,11 +2,8 @@
 #include "grasp/solve/force_distribution_batch.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -16,31 +13,6 @@
 
 #include "grasp/solve/force_distribution.hpp"
 #include "support/test_problems.hpp"
-
-// Counts heap allocations (every test in this executable goes through these), to check
-// that a sized solve_batch allocates nothing.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-__attribute__((noinline)) void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete[](void* p) noexcept { ::operator delete(p); }
-void operator delete(void* p, std::size_t) noexcept { ::operator delete(p); }
-void operator delete[](void* p, std::size_t) noexcept { ::operator delete(p); }
-// The nothrow forms too (std::stable_sort's buffer uses them), so that every
-// allocation and deallocation pairs up (AddressSanitizer checks this).
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& t) noexcept { return ::operator new(size, t); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace grasp {
 namespace {
@@ -185,21 +157,6 @@ TEST(ForceDistributionBatch, PapersHexNutExample) {
     EXPECT_NEAR(r.interaction[batch.at(j, 0)], 54.975, 1e-3);
     EXPECT_NEAR(r.tan_phi_predicted[batch.at(j, 0)], 0.25, 1e-12);
   }
-}
-
-TEST(ForceDistributionBatch, SizedResultIsReusedWithoutAllocating) {
-  const GraspBatch batch = testing::make_batch(4, 500, 20, 77);
-  GraspBatchResult r;
-  solve_batch(batch, &r);
-  const double* fx = r.Fx.data();
-  const std::uint8_t* ok = r.feasible.data();
-  const long before = g_allocations.load();
-  solve_batch(batch, &r);  // includes re-solving the degenerate grasps
-  const long after = g_allocations.load();
-  EXPECT_EQ(after - before, 0);
-  EXPECT_EQ(r.Fx.data(), fx);
-  EXPECT_EQ(r.feasible.data(), ok);
-  EXPECT_GT(r.fallback_count, 0u);
 }
 
 TEST(ForceDistributionBatch, EmptyBatch) {
