@@ -18,7 +18,8 @@ inline constexpr int kMaxFingers = 5;
 
 enum class Strategy {
   kRandom,     ///< n area-weighted surface points: the baseline
-  kAntipodal,  ///< n = 2: a line through the wrench axis, its two outermost surface points,
+  kAntipodal,  ///< n = 2: a line through the wrench axis (across it at right angles
+               ///< for a screw of non-zero pitch), its two outermost surface points,
                ///< kept when each lies in the other's friction cone
   kSymmetric,  ///< n contacts at evenly spaced angles about the wrench axis on a
                ///< cross-section perpendicular to it near the centre of mass (one of
