@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include "grasp/common/frames.hpp"
 #include "grasp/common/parallel.hpp"
 
 namespace grasp {

@@ -18,6 +18,8 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "grasp/common/frames.hpp"
+#include "grasp/common/geometry.hpp"
 #include "grasp/reach/hand.hpp"
 
 namespace grasp {
@@ -30,14 +32,12 @@ struct Reachability::Impl {
   std::vector<std::unique_ptr<Bvh>> bvhs;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
-  Eigen::Vector3d box_min, box_max;
+  Eigen::AlignedBox3d box_O;  // of the vertices the triangles use [m]
   fcl::Capsuled finger{0.008, 0.08};
   fcl::Cylinderd palm{0.04, 0.01};
 };
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector3d unit(const Eigen::Vector3d& v, const char* what) {
   const double n = v.norm();
@@ -47,19 +47,14 @@ Eigen::Vector3d unit(const Eigen::Vector3d& v, const char* what) {
   return v / n;
 }
 
-/// A rigid transform whose z axis is `z` (unit) and whose origin is `origin`.
-fcl::Transform3d frame_z(const Eigen::Vector3d& z, const Eigen::Vector3d& origin) {
-  // Any unit x perpendicular to z: cross with the coordinate axis least aligned to z.
-  Eigen::Index k;
-  z.cwiseAbs().minCoeff(&k);
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::Unit(k)).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear().col(0) = x;
-  tf.linear().col(1) = y;
-  tf.linear().col(2) = z;
-  tf.translation() = origin;
-  return tf;
+/// The FCL pose X_OS of a shape whose local z axis is the unit vector z_O and whose
+/// centre is p_OS (capsules and cylinders are symmetric about z, so the x axis is
+/// any of frame_with_z's).
+fcl::Transform3d pose_along(const Eigen::Vector3d& z_O, const Eigen::Vector3d& p_OS) {
+  fcl::Transform3d X_OS = fcl::Transform3d::Identity();
+  X_OS.linear() = frame_with_z(z_O);
+  X_OS.translation() = p_OS;
+  return X_OS;
 }
 
 /// Squared distance between segments [p0,p1] and [q0,q1] (Ericson, RTCD 5.1.9).
@@ -109,7 +104,7 @@ Finger place(const FingerPlacement& f, const HandModel& h) {
 }
 
 fcl::Transform3d capsule_pose(const Finger& g, const HandModel& h) {
-  return frame_z(g.axis, g.tip + 0.5 * h.finger_length * g.axis);
+  return pose_along(g.axis, g.tip + 0.5 * h.finger_length * g.axis);
 }
 
 }  // namespace
@@ -134,12 +129,7 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
   Impl& m = *impl_;
   m.vertices = mesh.vertices;
   m.triangles = mesh.triangles;
-  m.box_min = m.box_max = mesh.vertices[mesh.triangles[0][0]];
-  for (const auto& t : mesh.triangles)
-    for (int k : t) {
-      m.box_min = m.box_min.cwiseMin(mesh.vertices[k]);
-      m.box_max = m.box_max.cwiseMax(mesh.vertices[k]);
-    }
+  m.box_O = bounding_box(mesh.vertices, mesh.triangles);
   // Chunks: halves by the triangles' centroids along the longest box axis.
   const int chunks = tris.size() > 20000 ? 2 : 1;
   std::vector<std::vector<fcl::Triangle>> parts(chunks);
@@ -147,7 +137,7 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
     parts[0] = std::move(tris);
   } else {
     int axis = 0;
-    (m.box_max - m.box_min).maxCoeff(&axis);
+    m.box_O.sizes().maxCoeff(&axis);
     auto key = [&](const fcl::Triangle& t) {
       return mesh.vertices[t[0]](axis) + mesh.vertices[t[1]](axis) + mesh.vertices[t[2]](axis);
     };
@@ -198,21 +188,6 @@ bool hits(const fcl::CollisionGeometryd& shape, const fcl::Transform3d& tf,
   return false;
 }
 
-/// Generalized winding number of the mesh about p (1 inside a closed outward mesh,
-/// 0 outside; -1 inside an inward one).
-double winding_number(const std::vector<Eigen::Vector3d>& V,
-                      const std::vector<std::array<int, 3>>& T, const Eigen::Vector3d& p) {
-  double sum = 0.0;
-  for (const auto& t : T) {
-    const Eigen::Vector3d a = V[t[0]] - p, b = V[t[1]] - p, c = V[t[2]] - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    sum += 2.0 * std::atan2(num, den);
-  }
-  return sum / (4.0 * kPi);
-}
-
 }  // namespace
 
 Rejection Reachability::check(const FingerPlacement* fingers, int n,
@@ -252,11 +227,9 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
     for (int i = 0; i < n; ++i) centroid += fingers[i].p_OC;
     centroid /= n;
     const Eigen::Vector3d centre = centroid + h.palm_offset * palm_axis;
-    if (hits(impl_->palm, frame_z(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
+    if (hits(impl_->palm, pose_along(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
-    if ((centre.array() >= m.box_min.array()).all() && (centre.array() <= m.box_max.array()).all() &&
-        std::abs(winding_number(m.vertices, m.triangles, centre)) > 0.5)
-      return Rejection::kPalmHitsObject;
+    if (winding_inside(m.vertices, m.triangles, m.box_O, centre)) return Rejection::kPalmHitsObject;
   }
   return Rejection::kNone;
 }

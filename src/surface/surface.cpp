@@ -2,8 +2,8 @@
 /// CGAL behind grasp/surface.hpp. The only translation unit that includes CGAL.
 ///
 /// Kernel: Exact_predicates_inexact_constructions_kernel, so the predicates the
-/// AABB traversals, the slicer and Side_of_triangle_mesh decide with (orientation,
-/// do_intersect) are exact; constructed points are doubles.
+/// AABB traversals and the slicer decide with (orientation, do_intersect) are
+/// exact; constructed points are doubles.
 
 #include "grasp/surface/surface.hpp"
 
@@ -27,9 +27,10 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_halfedge_graph_segment_primitive.h>
 #include <CGAL/Polygon_mesh_slicer.h>
-#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+
+#include "grasp/common/geometry.hpp"
 
 namespace grasp {
 namespace {
@@ -49,7 +50,6 @@ using EdgePrimitive = CGAL::AABB_halfedge_graph_segment_primitive<Mesh>;
 using EdgeTree = CGAL::AABB_tree<CGAL::AABB_traits<K, EdgePrimitive>>;
 using VertexPointMap = boost::property_map<Mesh, CGAL::vertex_point_t>::type;
 using Slicer = CGAL::Polygon_mesh_slicer<Mesh, K, VertexPointMap, EdgeTree>;
-using SideOf = CGAL::Side_of_triangle_mesh<Mesh, K, CGAL::Default, FaceTree>;
 
 Point to_cgal(const Eigen::Vector3d& p) { return Point(p.x(), p.y(), p.z()); }
 Eigen::Vector3d to_eigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
@@ -166,29 +166,98 @@ struct SoupVisitor : PMP::Default_orientation_visitor {
 // ---------------------------------------------------------------------------------
 // check_and_orient
 
+namespace {
+
+/// The triangles with three distinct indices as a polygon soup. Triangles with a
+/// repeated index have no edges to speak of: left out of the analysis and left
+/// untouched.
+struct Soup {
+  std::vector<std::array<std::size_t, 3>> polys;
+  std::vector<std::size_t> triangle;  // polygon -> index into mesh.triangles
+};
+
+Soup edge_soup(const TriangleMesh& mesh) {
+  Soup soup;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    if (repeats_index(tri)) continue;
+    soup.triangle.push_back(t);
+    soup.polys.push_back({static_cast<std::size_t>(tri[0]), static_cast<std::size_t>(tri[1]),
+                          static_cast<std::size_t>(tri[2])});
+  }
+  return soup;
+}
+
+/// The halfedge mesh whose vertex i is points[i] and face f is polys[f]; false
+/// (and sm partly built) when some polygon does not fit.
+bool build_halfedge_mesh(const std::vector<Point>& points,
+                         const std::vector<std::array<std::size_t, 3>>& polys, Mesh* sm) {
+  sm->reserve(static_cast<Mesh::size_type>(points.size()),
+              static_cast<Mesh::size_type>(3 * polys.size() / 2),
+              static_cast<Mesh::size_type>(polys.size()));
+  for (const Point& p : points) sm->add_vertex(p);
+  for (const auto& p : polys) {
+    const FIndex f = sm->add_face(VIndex(static_cast<Mesh::size_type>(p[0])),
+                                  VIndex(static_cast<Mesh::size_type>(p[1])),
+                                  VIndex(static_cast<Mesh::size_type>(p[2])));
+    if (f == Mesh::null_face()) return false;
+  }
+  return true;
+}
+
+using ComponentMap = Mesh::Property_map<FIndex, std::size_t>;
+
+/// Six times the signed volume of each connected component, by tetrahedra from
+/// the reference point ref_O. Positive iff the closed component's faces point
+/// outward (whatever the reference point; the bounding-box centre keeps the sum
+/// well conditioned). Unlike an extreme-vertex test it also gives the majority
+/// answer on a slightly self-intersecting shell.
+std::vector<double> component_volumes(const std::vector<Point>& points,
+                                      const std::vector<std::array<std::size_t, 3>>& polys,
+                                      const ComponentMap& fcc, std::size_t components,
+                                      const Eigen::Vector3d& ref_O) {
+  std::vector<double> signed_volume(components, 0.0);
+  for (std::size_t f = 0; f < polys.size(); ++f) {
+    const Eigen::Vector3d a = to_eigen(points[polys[f][0]]) - ref_O;
+    const Eigen::Vector3d b = to_eigen(points[polys[f][1]]) - ref_O;
+    const Eigen::Vector3d c = to_eigen(points[polys[f][2]]) - ref_O;
+    signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] += a.dot(b.cross(c));
+  }
+  return signed_volume;
+}
+
+/// Orients *mesh outward by flipping input triangles (vertex indices never
+/// change): polygon f ends up flipped iff orient_polygon_soup reversed it or its
+/// component has negative volume, not both. Returns whether any triangle flipped.
+bool write_back_orientation(const Soup& soup, const std::vector<char>& reversed,
+                            const ComponentMap& fcc, const std::vector<double>& signed_volume,
+                            TriangleMesh* mesh) {
+  bool flipped = false;
+  for (std::size_t f = 0; f < soup.polys.size(); ++f) {
+    const bool flip_component =
+        signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] < 0.0;
+    if ((reversed[f] != 0) == flip_component) continue;
+    auto& tri = mesh->triangles[soup.triangle[f]];
+    std::swap(tri[1], tri[2]);
+    flipped = true;
+  }
+  return flipped;
+}
+
+}  // namespace
+
 MeshCheck check_and_orient(TriangleMesh* mesh) {
   if (mesh == nullptr) throw std::invalid_argument("check_and_orient: null mesh");
   validate_indices(*mesh, "check_and_orient");
   MeshCheck result;
-
-  // Triangles with a repeated index have no edges to speak of: left out of the
-  // analysis and left untouched.
-  std::vector<std::size_t> used;  // polygon -> triangle index
-  std::vector<std::array<std::size_t, 3>> polys;
-  for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
-    const auto& tri = mesh->triangles[t];
-    if (repeats_index(tri)) continue;
-    used.push_back(t);
-    polys.push_back({static_cast<std::size_t>(tri[0]), static_cast<std::size_t>(tri[1]),
-                     static_cast<std::size_t>(tri[2])});
-  }
-  if (polys.empty()) {
+  Soup soup = edge_soup(*mesh);
+  if (soup.polys.empty()) {
     result.manifold = true;
     result.consistently_oriented = true;
     return result;
   }
 
-  const SoupStats stats = soup_stats(polys, mesh->vertices.size());
+  const SoupStats stats = soup_stats(soup.polys, mesh->vertices.size());
   result.consistently_oriented = stats.consistent;
   result.closed = stats.boundary_edges == 0 && stats.non_manifold_edges == 0;
   result.manifold = stats.non_manifold_edges == 0 && stats.non_manifold_vertices == 0;
@@ -201,62 +270,28 @@ MeshCheck check_and_orient(TriangleMesh* mesh) {
   // made one by orient_polygon_soup: consistent orientation per component (the
   // reversals are logged), vertices at pinches and non-manifold edges duplicated
   // (appended; their positions are copies, so the geometry below is unchanged).
-  std::vector<char> reversed(polys.size(), 0);
+  std::vector<char> reversed(soup.polys.size(), 0);
   if (!(result.manifold && result.consistently_oriented)) {
     SoupVisitor visitor;
     visitor.reversed = &reversed;
-    PMP::orient_polygon_soup(points, polys, CGAL::parameters::visitor(visitor));
+    PMP::orient_polygon_soup(points, soup.polys, CGAL::parameters::visitor(visitor));
   }
 
-  // Vertex i of sm is point i, face f is polygon f (when every add_face succeeds).
   Mesh sm;
-  sm.reserve(static_cast<Mesh::size_type>(points.size()),
-             static_cast<Mesh::size_type>(3 * polys.size() / 2),
-             static_cast<Mesh::size_type>(polys.size()));
-  for (const Point& p : points) sm.add_vertex(p);
-  for (const auto& p : polys) {
-    const FIndex f = sm.add_face(VIndex(static_cast<Mesh::size_type>(p[0])),
-                                 VIndex(static_cast<Mesh::size_type>(p[1])),
-                                 VIndex(static_cast<Mesh::size_type>(p[2])));
-    if (f == Mesh::null_face()) {
-      // Not expected after orient_polygon_soup; report what we know, touch nothing.
-      result.components = 0;
-      return result;
-    }
+  if (!build_halfedge_mesh(points, soup.polys, &sm)) {
+    // Not expected after orient_polygon_soup; report what we know, touch nothing.
+    result.components = 0;
+    return result;
   }
-
-  auto fcc = sm.add_property_map<FIndex, std::size_t>("f:grasp_cc", 0).first;
+  const ComponentMap fcc = sm.add_property_map<FIndex, std::size_t>("f:grasp_cc", 0).first;
   result.components = PMP::connected_components(sm, fcc);
-
   if (!result.closed || !CGAL::is_closed(sm)) return result;
 
-  // Outward test per component: the signed volume of a closed component is
-  // positive iff its faces point outward (whatever the reference point; the
-  // bounding-box centre keeps the sum well conditioned). Unlike an extreme-vertex
-  // test it also gives the majority answer on a slightly self-intersecting shell.
-  Eigen::Vector3d lo = mesh->vertices.front(), hi = lo;
-  for (const auto& v : mesh->vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const Eigen::Vector3d ref = 0.5 * (lo + hi);
-  std::vector<double> signed_volume(result.components, 0.0);
-  for (std::size_t f = 0; f < polys.size(); ++f) {
-    const Eigen::Vector3d a = to_eigen(points[polys[f][0]]) - ref;
-    const Eigen::Vector3d b = to_eigen(points[polys[f][1]]) - ref;
-    const Eigen::Vector3d c = to_eigen(points[polys[f][2]]) - ref;
-    signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] += a.dot(b.cross(c));
-  }
-
-  // Write back as flips of the input triangles: vertex indices never change.
-  for (std::size_t f = 0; f < polys.size(); ++f) {
-    const bool flip_component =
-        signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] < 0.0;
-    if ((reversed[f] != 0) == flip_component) continue;
-    auto& tri = mesh->triangles[used[f]];
-    std::swap(tri[1], tri[2]);
-    result.reoriented = true;
-  }
+  const Eigen::AlignedBox3d box = bounding_box(mesh->vertices);
+  const Eigen::Vector3d ref = 0.5 * (box.min() + box.max());
+  const std::vector<double> signed_volume =
+      component_volumes(points, soup.polys, fcc, result.components, ref);
+  result.reoriented = write_back_orientation(soup, reversed, fcc, signed_volume, mesh);
   return result;
 }
 
@@ -270,13 +305,8 @@ MassProperties mass_properties(const TriangleMesh& mesh) {
   // Signed tetrahedra from a reference point r near the mesh (the bounding-box
   // centre): V = sum det(a, b, c) / 6, V c = sum det(a, b, c) / 6 (a + b + c) / 4,
   // with a, b, c relative to r. Exact for a closed outward mesh.
-  Eigen::Vector3d lo = mesh.vertices[mesh.triangles[0][0]], hi = lo;
-  for (const auto& tri : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      lo = lo.cwiseMin(mesh.vertices[tri[k]]);
-      hi = hi.cwiseMax(mesh.vertices[tri[k]]);
-    }
-  const Eigen::Vector3d ref = 0.5 * (lo + hi);
+  const Eigen::AlignedBox3d box = bounding_box(mesh.vertices, mesh.triangles);
+  const Eigen::Vector3d ref = 0.5 * (box.min() + box.max());
   double six_volume = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // 24 x first moment about ref
   for (const auto& tri : mesh.triangles) {
@@ -303,10 +333,11 @@ struct Surface::Impl {
   std::size_t last_positive{0};          // last triangle with positive area
   Mesh sm;
   std::vector<int> face_triangle;  // sm face index -> triangle index
+  std::vector<std::array<int, 3>> solid_triangles;  // the non-degenerate ones, for contains()
+  Eigen::AlignedBox3d solid_box;                   // of their vertices
   FaceTree face_tree;
   EdgeTree edge_tree;
   std::unique_ptr<Slicer> slicer;
-  std::unique_ptr<SideOf> side_of;
 
   SurfacePoint make_point(const Point& p, FIndex f) const {
     SurfacePoint s;
@@ -361,7 +392,9 @@ Surface::Surface(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
     if (static_cast<std::size_t>(f) != m.face_triangle.size())
       throw std::logic_error("Surface: unexpected face index");
     m.face_triangle.push_back(static_cast<int>(t));
+    m.solid_triangles.push_back(tri);
   }
+  m.solid_box = bounding_box(mesh.vertices, m.solid_triangles);
 
   if (m.sm.number_of_faces() == 0) return;
   // Build everything now, so that the const queries only read.
@@ -371,19 +404,11 @@ Surface::Surface(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   m.edge_tree.insert(edges(m.sm).first, edges(m.sm).second, m.sm);
   m.edge_tree.build();
   m.slicer = std::make_unique<Slicer>(m.sm, m.edge_tree);
-  m.side_of = std::make_unique<SideOf>(m.face_tree);
 }
 
 Surface::~Surface() = default;
 
 const TriangleMesh& Surface::mesh() const { return impl_->mesh; }
-
-namespace {
-/// A double in [0, 1) from the top 53 bits of one draw: the same on every platform.
-double unit_double(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-}  // namespace
 
 std::vector<SurfacePoint> Surface::sample(int count, std::mt19937_64& rng) const {
   const Impl& m = *impl_;
@@ -392,9 +417,9 @@ std::vector<SurfacePoint> Surface::sample(int count, std::mt19937_64& rng) const
   const double total = m.cumulative_area.back();
   out.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
-    const double u = unit_double(rng) * total;
-    const double r1 = unit_double(rng);
-    const double r2 = unit_double(rng);
+    const double u = uniform01(rng) * total;
+    const double r1 = uniform01(rng);
+    const double r2 = uniform01(rng);
     // The first triangle whose cumulative area exceeds u: zero-area triangles
     // have empty intervals and are never chosen.
     auto it = std::upper_bound(m.cumulative_area.begin(), m.cumulative_area.end(), u);
@@ -497,8 +522,9 @@ double Surface::squared_distance(const Eigen::Vector3d& p) const {
 
 bool Surface::contains(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
-  if (!m.side_of || !finite(p)) return false;
-  return (*m.side_of)(to_cgal(p)) != CGAL::ON_UNBOUNDED_SIDE;
+  if (m.sm.number_of_faces() == 0 || !finite(p)) return false;
+  return squared_distance(p) == 0.0 ||
+         winding_inside(m.mesh.vertices, m.solid_triangles, m.solid_box, p);
 }
 
 }  // namespace grasp

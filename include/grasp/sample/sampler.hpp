@@ -18,7 +18,8 @@ inline constexpr int kMaxFingers = 5;
 
 enum class Strategy {
   kRandom,     ///< n area-weighted surface points: the baseline
-  kAntipodal,  ///< n = 2: a line through the wrench axis, its two outermost surface points,
+  kAntipodal,  ///< n = 2: a line through the wrench axis (across it at right angles
+               ///< for a screw of non-zero pitch), its two outermost surface points,
                ///< kept when each lies in the other's friction cone
   kSymmetric,  ///< n contacts at evenly spaced angles about the wrench axis on a
                ///< cross-section perpendicular to it near the centre of mass (one of
@@ -53,13 +54,10 @@ struct SamplerStats {
 
 /// Makes the candidates in a fixed order (strategy by strategy). The axis used is
 /// that of `load`, through the point of it nearest `p_Ocom`; a pure couple's axis
-/// runs through `p_Ocom`. Antipodal applies only to 2 fingers.
+/// runs through `p_Ocom`. Antipodal applies only to 2 fingers. The counts are added
+/// to `*stats` (required; not reset first).
 std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& load,
                                           const Eigen::Vector3d& p_Ocom,
                                           const SamplerOptions& options, SamplerStats* stats);
-
-/// A double in [0, 1) from 53 bits of the generator: the same on every platform
-/// (std::uniform_real_distribution is implementation-defined).
-inline double uniform01(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
 
 }  // namespace grasp

@@ -1,15 +1,15 @@
 #pragma once
 /// @file
-/// The task load as a wrench, its screw axis, and the paper's body frame.
+/// The task load as a wrench, and its screw axis (the paper's body frame about that
+/// axis is frame_with_z, in grasp/common/frames.hpp).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <iosfwd>
-#include <limits>
+
+#include "grasp/common/math.hpp"
 
 namespace grasp {
-
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The wrench the fingers must apply to the object, in the object frame O:
 /// a force `force_O` [N] whose line of action passes through `p_OP` [m],
@@ -50,9 +50,5 @@ struct WrenchAxis {
 
 /// Computes the wrench axis: u = F/|F|, h = F.M_O/|F|^2, point F x M_O/|F|^2.
 WrenchAxis wrench_axis(const Wrench& w);
-
-/// Builds a right-handed orthonormal frame whose third column is the unit vector z
-/// (branchless construction of Duff et al. 2017). Columns are X_B, Y_B, Z_B.
-Eigen::Matrix3d frame_with_z(const Eigen::Vector3d& z);
 
 }  // namespace grasp
