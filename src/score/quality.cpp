@@ -11,12 +11,11 @@ extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
-#include "grasp/solve/wrench.hpp"
+#include "grasp/common/frames.hpp"
+#include "grasp/common/math.hpp"
 
 namespace grasp {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 void check(const Contact* contacts, int n, const QualityOptions& o) {
   if (n < 1) throw std::invalid_argument("grasp quality: needs at least 1 contact, got " + std::to_string(n));
@@ -49,7 +48,7 @@ std::vector<double> primitive_wrenches(const Contact* contacts, int n, const Eig
     const Eigen::Matrix3d frame = frame_with_z(normal);
     const Eigen::Vector3d r = (contacts[i].p_OC - p_Oref) / o.torque_length;
     for (int j = 0; j < m; ++j) {
-      const double t = kTwoPi * j / m;
+      const double t = 2.0 * kPi * j / m;
       const Eigen::Vector3d f =
           -normal + contacts[i].mu * (std::cos(t) * frame.col(0) + std::sin(t) * frame.col(1));
       const Eigen::Vector3d tau = r.cross(f);

@@ -9,6 +9,9 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "grasp/common/frames.hpp"
+#include "grasp/common/math.hpp"
+
 namespace grasp {
 namespace {
 
@@ -26,7 +29,7 @@ Contact contact(const Vector3d& p, const Vector3d& normal, double mu) {
 std::vector<Contact> hex_nut(double mu) {
   std::vector<Contact> cs;
   for (int k = 0; k < 3; ++k) {
-    const double a = -M_PI / 6 + k * 2 * M_PI / 3;
+    const double a = -kPi / 6 + k * 2 * kPi / 3;
     const Vector3d n(std::cos(a), std::sin(a), 0);
     cs.push_back(contact(0.025 * n, n, mu));
   }
@@ -86,7 +89,7 @@ TEST(GraspQuality, EpsilonGrowsWithFrictionAndIgnoresRigidMotion) {
     c.normal_O = R * c.normal_O;
   }
   EXPECT_NEAR(grasp_quality(turned.data(), 3, Vector3d::Zero(), options()).epsilon, e_high,
-              (1 - std::cos(M_PI / 8)) * e_high);
+              (1 - std::cos(kPi / 8)) * e_high);
 }
 
 // The epsilon ball lies inside the hull: in every direction u, some primitive
@@ -103,7 +106,7 @@ TEST(GraspQuality, EpsilonIsBelowTheSupportFunctionInEveryDirection) {
   for (const Contact& c : cs) {
     const Eigen::Matrix3d F = frame_with_z(c.normal_O);
     for (int j = 0; j < o.pyramid_sides; ++j) {
-      const double t = 2 * M_PI * j / o.pyramid_sides;
+      const double t = 2 * kPi * j / o.pyramid_sides;
       const Vector3d f = -c.normal_O + c.mu * (std::cos(t) * F.col(0) + std::sin(t) * F.col(1));
       Eigen::Matrix<double, 6, 1> wj;
       wj << f, (c.p_OC / o.torque_length).cross(f);
