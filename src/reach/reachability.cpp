@@ -227,7 +227,8 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
     for (int i = 0; i < n; ++i) centroid += fingers[i].p_OC;
     centroid /= n;
     const Eigen::Vector3d centre = centroid + h.palm_offset * palm_axis;
-    if (hits(impl_->palm, pose_along(palm_axis, centre), impl_->bvhs)) return Rejection::kPalmHitsObject;
+    if (hits(impl_->palm, pose_along(palm_axis, centre), impl_->bvhs))
+      return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
     if (winding_inside(m.vertices, m.triangles, m.box_O, centre)) return Rejection::kPalmHitsObject;
   }

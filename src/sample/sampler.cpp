@@ -188,8 +188,9 @@ Tally sample_aimed(const Aim& aim, Strategy strategy, int n, int quota, std::mt1
   while (tally.made < quota && tally.attempts < max_attempts && !(symmetric && levels.empty())) {
     ++tally.attempts;
     const double t =
-        symmetric ? levels[std::min(levels.size() - 1, static_cast<size_t>(uniform01(rng) * levels.size()))]
-                  : x.along_lo + (x.along_hi - x.along_lo) * (0.2 + 0.6 * uniform01(rng));
+        symmetric
+            ? levels[std::min(levels.size() - 1, static_cast<size_t>(uniform01(rng) * levels.size()))]
+            : x.along_lo + (x.along_hi - x.along_lo) * (0.2 + 0.6 * uniform01(rng));
     const Vector3d a = aim.axis_point(t);
     CandidateSet set;
     set.strategy = strategy;

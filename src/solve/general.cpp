@@ -458,7 +458,8 @@ void solve_general(const Contact* contacts, int n, const Wrench& load,
   const InteractionNeeds need = interaction_needs(g, contacts, Feq);
   Scalars F_I;
   interaction_forces(need, n, options.interaction, &F_I, out);
-  for (int i = 0; i < n; ++i) assemble_contact(g, need, Feq, F_I, contacts[i], i, &out->contacts[i]);
+  for (int i = 0; i < n; ++i)
+    assemble_contact(g, need, Feq, F_I, contacts[i], i, &out->contacts[i]);
   judge_equilibrium(g, contacts, need.at_centroid, options.feasibility_tolerance, out);
 }
 

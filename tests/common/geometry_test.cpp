@@ -56,7 +56,8 @@ TEST(WindingNumber, CountsTheTurnsOfEachShell) {
   const TriangleMesh inner = testing::uv_sphere(0.01, 16, 16);
   const int offset = static_cast<int>(nested.vertices.size());
   nested.vertices.insert(nested.vertices.end(), inner.vertices.begin(), inner.vertices.end());
-  for (auto t : inner.triangles) nested.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (auto t : inner.triangles)
+    nested.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   EXPECT_NEAR(winding_number(nested.vertices, nested.triangles, Vector3d::Zero()), 2.0, 1e-12);
   EXPECT_NEAR(winding_number(nested.vertices, nested.triangles, Vector3d(0.02, 0, 0)), 1.0, 1e-12);
 }

@@ -92,7 +92,8 @@ TEST(ReachabilityMeshes, SphereAndBoxAreClosedOutwardShapes) {
   const double ideal = 4.0 / 3.0 * kPi * kR * kR * kR;
   EXPECT_GT(signed_volume(s), 0.97 * ideal);
   EXPECT_LT(signed_volume(s), ideal);
-  EXPECT_NEAR(signed_volume(testing::centered_box(Eigen::Vector3d(0.06, 0.04, 0.1))), 0.06 * 0.04 * 0.1, 1e-15);
+  EXPECT_NEAR(signed_volume(testing::centered_box(Eigen::Vector3d(0.06, 0.04, 0.1))),
+              0.06 * 0.04 * 0.1, 1e-15);
   EXPECT_LT(kFacetDepth, 5e-4);
 }
 

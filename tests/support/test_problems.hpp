@@ -32,7 +32,8 @@ Eigen::Vector3d random_unit_vector(std::mt19937_64& rng);
 struct RandomProblemOptions {
   double centre_spread{0.2};  ///< the sphere's centre is uniform in [-spread, spread)^3 [m]
   double radial_noise{0.2};   ///< contact i at r_i = r (1 + radial_noise u), u in [-1, 1)
-  double normal_noise{0.3};   ///< normal_i = (d_i + normal_noise e_i) / |.|, e_i a random unit vector
+  /// normal_i = (d_i + normal_noise e_i) / |.|, e_i a random unit vector
+  double normal_noise{0.3};
 };
 
 /// Contacts exactly on a sphere about the origin, with exact radial normals (the

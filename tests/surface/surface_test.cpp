@@ -444,12 +444,13 @@ TEST(SurfaceContains, BoxAndSphere) {
 
 // contains() is the winding-number test: a shell counts once per turn around p.
 TEST(SurfaceContains, NestedShellsCountByWindingNumber) {
-  TriangleMesh outer = make_box(Eigen::Vector3d(-0.03, -0.03, -0.03), Eigen::Vector3d(0.03, 0.03, 0.03));
-  const TriangleMesh inner = make_box(Eigen::Vector3d(-0.01, -0.01, -0.01), Eigen::Vector3d(0.01, 0.01, 0.01));
+  const TriangleMesh outer = make_box(Eigen::Vector3d::Constant(-0.03), Eigen::Vector3d::Constant(0.03));
+  const TriangleMesh inner = make_box(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.01));
   TriangleMesh hollow = outer;
   const int offset = static_cast<int>(hollow.vertices.size());
   hollow.vertices.insert(hollow.vertices.end(), inner.vertices.begin(), inner.vertices.end());
-  for (auto t : inner.triangles) hollow.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (auto t : inner.triangles)
+    hollow.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   const Eigen::Vector3d in_cavity(0.001, 0.002, 0.003), in_wall(0.02, 0.001, 0.002);
   // Both shells outward (check_and_orient orients each component so): the cavity
   // has winding number 2 and counts as inside, as mass_properties adds its volume.
