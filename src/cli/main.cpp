@@ -23,6 +23,8 @@
 
 #include "grasp/io/atomic_file.hpp"
 #include "grasp/batch/batch.hpp"
+#include "grasp/batch/inputs.hpp"
+#include "grasp/batch/shard.hpp"
 #include "grasp/solve/force_distribution.hpp"
 #include "grasp/io/json_io.hpp"
 #include "grasp/solve/optimal.hpp"
@@ -316,18 +318,8 @@ int run_batch(BatchArgs& b, PlanArgs& p) {
   const std::vector<std::string> all = grasp::collect_meshes(inputs);
 
   // The shard: --shard, else a Slurm job array's, else everything.
-  grasp::Shard shard;
-  const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
-  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
-  if (!b.shard.empty()) {
-    shard = grasp::parse_shard(b.shard);
-  } else if (task && count) {
-    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
-    shard = grasp::parse_shard(std::to_string(std::atoi(task) - (min ? std::atoi(min) : 0)) + "/" + count);
-  }
-  std::vector<std::string> meshes;
-  for (const std::string& m : all)
-    if (grasp::in_shard(m, shard)) meshes.push_back(m);
+  const grasp::Shard shard = b.shard.empty() ? grasp::shard_from_environment() : grasp::parse_shard(b.shard);
+  const std::vector<std::string> meshes = grasp::select_shard(all, shard);
 
   std::error_code ec;
   if (!b.resume && !b.overwrite && std::filesystem::exists(b.output, ec))
@@ -337,15 +329,7 @@ int run_batch(BatchArgs& b, PlanArgs& p) {
   options.plan = p.request;
   options.output = b.output;
   options.resume = b.resume;
-  if (b.threads > 0) {
-    options.threads = b.threads;
-  } else {
-    // All cores, or what a scheduler allotted (Slurm: SLURM_CPUS_PER_TASK, else 1).
-    const char* cpus = std::getenv("SLURM_CPUS_PER_TASK");
-    options.threads = std::getenv("SLURM_JOB_ID")
-                          ? (cpus ? std::max(1, std::atoi(cpus)) : 1)
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  }
+  options.threads = b.threads > 0 ? b.threads : grasp::threads_from_environment();
 
   std::string mode = b.progress;
   if (mode == "auto") mode = isatty(STDERR_FILENO) ? "bar" : "none";
@@ -356,7 +340,7 @@ int run_batch(BatchArgs& b, PlanArgs& p) {
   sigaction(SIGTERM, &sa, nullptr);
 
   const auto t0 = std::chrono::steady_clock::now();
-  auto progress = [&](const grasp::BatchEvent& ev, const grasp::BatchSummary& s) {
+  auto progress = [&](const grasp::BatchRecord& ev, const grasp::BatchSummary& s) {
     const int done = s.ok + s.failed;
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int fresh = done - s.resumed;
@@ -382,7 +366,7 @@ int run_batch(BatchArgs& b, PlanArgs& p) {
   if (shard.count > 1) std::cerr << ", shard " << shard.index << "/" << shard.count;
   std::cerr << (s.interrupted ? ", INTERRUPTED (rerun with --resume)" : "") << "\n";
   for (const auto& [cause, n] : s.failures_by_cause) std::cerr << "  failed: " << n << " x " << cause << "\n";
-  if (!b.summary.empty()) grasp::write_file_atomically(b.summary, grasp::dump_pretty(grasp::summary_json(s)));
+  if (!b.summary.empty()) grasp::write_file_atomically(b.summary, grasp::summary_json(s));
   if (!b.csv.empty())
     grasp::write_file_atomically(b.csv, grasp::records_csv(grasp::read_complete_records(b.output, false)));
   if (s.interrupted) return 128 + (g_signal ? g_signal.load() : SIGINT);

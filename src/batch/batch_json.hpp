@@ -1,0 +1,29 @@
+#pragma once
+// The batch stage's JSON, private to src/batch/: records and the summary. The
+// public headers see only BatchRecord (with its line as text) and strings.
+
+#include <optional>
+#include <string>
+
+#include "grasp/batch/batch.hpp"
+#include "grasp/batch/record.hpp"
+#include "grasp/plan/plan_mesh.hpp"
+
+namespace grasp::batch_json {
+
+/// The record of a planned mesh (see BatchRecord for the keys).
+BatchRecord ok_record(const std::string& mesh, const MeshPlan& plan, double elapsed_s);
+
+/// The record of a mesh that could not be planned.
+BatchRecord error_record(const std::string& mesh, const std::string& error, const std::string& cause,
+                         const std::string& kind, double elapsed_s);
+
+/// The record on one line of a JSON Lines file; nullopt when the line is not JSON,
+/// not an object, or lacks a string "mesh" or "status".
+std::optional<BatchRecord> parse_record(const std::string& line);
+
+/// {"objects", "resumed", "ok", "failed", "failed_by_cause": {CAUSE: N}, "grasps",
+/// "interrupted", "seconds"}, indented, with a final newline.
+std::string summary_text(const BatchSummary& s);
+
+}  // namespace grasp::batch_json
