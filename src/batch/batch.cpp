@@ -1,14 +1,14 @@
 #include "grasp/batch/batch.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <map>
 #include <mutex>
 #include <unordered_set>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include "batch/batch_json.hpp"
 #include "grasp/common/errors.hpp"
@@ -104,8 +104,8 @@ bool operator==(const BatchSummary& a, const BatchSummary& b) {
 }
 
 std::ostream& operator<<(std::ostream& os, const BatchSummary& s) {
-  os << "BatchSummary{" << s.objects << " objects (" << s.resumed << " resumed), " << s.ok << " ok, "
-     << s.failed << " failed, " << s.grasps << " grasps, " << s.seconds << " s";
+  os << "BatchSummary{" << s.objects << " objects (" << s.resumed << " resumed), " << s.ok
+     << " ok, " << s.failed << " failed, " << s.grasps << " grasps, " << s.seconds << " s";
   if (s.interrupted) os << ", interrupted";
   for (const auto& [cause, n] : s.failures_by_cause) os << ", " << n << " x " << cause;
   return os << "}";

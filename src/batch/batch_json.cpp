@@ -59,12 +59,13 @@ BatchRecord ok_record(const std::string& mesh, const MeshPlan& plan, double elap
   rec["elapsed_s"] = elapsed_s;
   rec["warnings"] = plan.warnings;
   rec["mesh_info"] = std::move(doc["mesh"]);
-  for (const char* key : {"load", "hand", "settings", "stats", "grasps"}) rec[key] = std::move(doc[key]);
+  for (const char* key : {"load", "hand", "settings", "stats", "grasps"})
+    rec[key] = std::move(doc[key]);
   return from_json(rec, rec.dump());
 }
 
-BatchRecord error_record(const std::string& mesh, const std::string& error, const std::string& cause,
-                         const std::string& kind, double elapsed_s) {
+BatchRecord error_record(const std::string& mesh, const std::string& error,
+                         const std::string& cause, const std::string& kind, double elapsed_s) {
   ordered_json rec;
   rec["mesh"] = mesh;
   rec["status"] = "error";
@@ -91,10 +92,10 @@ std::optional<BatchRecord> parse_record(const std::string& line) {
 std::string summary_text(const BatchSummary& s) {
   ordered_json causes = ordered_json::object();
   for (const auto& [cause, count] : s.failures_by_cause) causes[cause] = count;
-  const ordered_json doc = {{"objects", s.objects}, {"resumed", s.resumed}, {"ok", s.ok},
-                            {"failed", s.failed},   {"failed_by_cause", causes},
-                            {"grasps", s.grasps},   {"interrupted", s.interrupted},
-                            {"seconds", s.seconds}};
+  const ordered_json doc = {
+      {"objects", s.objects},         {"resumed", s.resumed},      {"ok", s.ok},
+      {"failed", s.failed},           {"failed_by_cause", causes}, {"grasps", s.grasps},
+      {"interrupted", s.interrupted}, {"seconds", s.seconds}};
   return dump_pretty(doc);
 }
 

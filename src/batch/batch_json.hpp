@@ -15,8 +15,8 @@ namespace grasp::batch_json {
 BatchRecord ok_record(const std::string& mesh, const MeshPlan& plan, double elapsed_s);
 
 /// The record of a mesh that could not be planned.
-BatchRecord error_record(const std::string& mesh, const std::string& error, const std::string& cause,
-                         const std::string& kind, double elapsed_s);
+BatchRecord error_record(const std::string& mesh, const std::string& error,
+                         const std::string& cause, const std::string& kind, double elapsed_s);
 
 /// The record on one line of a JSON Lines file; nullopt when the line is not JSON,
 /// not an object, or lacks a string "mesh" or "status".

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 std::string lower_extension(const fs::path& p) {
   std::string ext = p.extension().string();
   if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -31,7 +32,8 @@ bool is_mesh_file(const fs::directory_entry& entry) {
 // Adds the mesh files under `folder`; unreadable subfolders are skipped.
 void add_folder(const std::string& folder, std::set<std::string>* out) {
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
+  for (auto it = fs::recursive_directory_iterator(
+           folder, fs::directory_options::skip_permission_denied, ec);
        it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
     if (is_mesh_file(*it)) out->insert(it->path().lexically_normal().string());
@@ -42,7 +44,7 @@ void add_folder(const std::string& folder, std::set<std::string>* out) {
 
 const std::vector<std::string>& mesh_extensions() {
   static const std::vector<std::string> kExt = {"obj", "stl", "ply", "off", "gltf", "glb",
-                                                "dae", "3mf", "fbx", "3ds", "x3d", "amf"};
+                                                "dae", "3mf", "fbx", "3ds", "x3d",  "amf"};
   return kExt;
 }
 

@@ -64,7 +64,8 @@ bool operator==(const BatchRecord& a, const BatchRecord& b) {
 std::ostream& operator<<(std::ostream& os, const BatchRecord& r) {
   os << "BatchRecord{" << r.mesh << ": ";
   if (r.ok) {
-    os << "ok, " << r.triangles << " triangles, " << r.grasps << " grasps, " << r.holding << " holding";
+    os << "ok, " << r.triangles << " triangles, " << r.grasps << " grasps, " << r.holding
+       << " holding";
     if (r.best_score) os << ", best " << *r.best_score << " (" << r.best_strategy << ")";
   } else {
     os << r.error_kind << " error '" << r.error << "' (cause '" << r.error_cause << "')";
@@ -79,8 +80,10 @@ BatchRecord plan_record(const PlanRequest& request) {
     const MeshPlan plan = plan_mesh(request);
     return batch_json::ok_record(mesh, plan, seconds_since(t0));
   } catch (const std::exception& e) {
-    const char* kind = dynamic_cast<const std::invalid_argument*>(&e) ? "invalid_input" : "internal";
-    return batch_json::error_record(mesh, e.what(), cause_of(e.what(), mesh), kind, seconds_since(t0));
+    const char* kind =
+        dynamic_cast<const std::invalid_argument*>(&e) ? "invalid_input" : "internal";
+    return batch_json::error_record(mesh, e.what(), cause_of(e.what(), mesh), kind,
+                                    seconds_since(t0));
   }
 }
 

@@ -10,7 +10,9 @@ namespace grasp {
 
 bool operator==(const Shard& a, const Shard& b) { return a.index == b.index && a.count == b.count; }
 
-std::ostream& operator<<(std::ostream& os, const Shard& s) { return os << s.index << "/" << s.count; }
+std::ostream& operator<<(std::ostream& os, const Shard& s) {
+  return os << s.index << "/" << s.count;
+}
 
 std::uint64_t path_hash(const std::string& path) {
   std::uint64_t h = 1469598103934665603ull;

@@ -25,13 +25,13 @@ struct BatchOptions {
 };
 
 struct BatchSummary {
-  int objects{0};       ///< in this run's list, including those resumed
-  int resumed{0};       ///< records already in the output
-  int ok{0};            ///< planned (this run and resumed)
-  int failed{0};        ///< error records (this run and resumed)
-  int grasps{0};        ///< in all ok records
+  int objects{0};           ///< in this run's list, including those resumed
+  int resumed{0};           ///< records already in the output
+  int ok{0};                ///< planned (this run and resumed)
+  int failed{0};            ///< error records (this run and resumed)
+  int grasps{0};            ///< in all ok records
   bool interrupted{false};  ///< stopped before every object had a record
-  double seconds{0};    ///< [s] wall clock of run_batch
+  double seconds{0};        ///< [s] wall clock of run_batch
   std::vector<std::pair<std::string, int>> failures_by_cause;  ///< by error_cause, sorted
 };
 bool operator==(const BatchSummary& a, const BatchSummary& b);

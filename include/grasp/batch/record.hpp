@@ -20,18 +20,18 @@ namespace grasp {
 /// "error", "error", "error_cause", "error_kind", "elapsed_s"}. The other fields
 /// are read from it.
 struct BatchRecord {
-  std::string mesh;                   ///< the path as listed
-  bool ok{false};                     ///< "status": "ok" (planned; grasps may be none)
-  std::string error;                  ///< the message, when not ok
-  std::string error_cause;            ///< its gist, to group failures ("cannot open"), when not ok
-  std::string error_kind;             ///< "invalid_input" or "internal", when not ok
-  double elapsed_s{0};                ///< [s] wall clock of the plan
-  std::size_t triangles{0};           ///< of the checked mesh, when ok
-  int grasps{0};                      ///< grasps in the record (at most --top)
-  int holding{0};                     ///< candidates that hold, when ok
-  std::optional<double> best_score;   ///< of the first grasp, when there is one
-  std::string best_strategy;          ///< of the first grasp, when there is one
-  std::string line;                   ///< the record as one JSON line, no newline
+  std::string mesh;                  ///< the path as listed
+  bool ok{false};                    ///< "status": "ok" (planned; grasps may be none)
+  std::string error;                 ///< the message, when not ok
+  std::string error_cause;           ///< its gist, to group failures ("cannot open"), when not ok
+  std::string error_kind;            ///< "invalid_input" or "internal", when not ok
+  double elapsed_s{0};               ///< [s] wall clock of the plan
+  std::size_t triangles{0};          ///< of the checked mesh, when ok
+  int grasps{0};                     ///< grasps in the record (at most --top)
+  int holding{0};                    ///< candidates that hold, when ok
+  std::optional<double> best_score;  ///< of the first grasp, when there is one
+  std::string best_strategy;         ///< of the first grasp, when there is one
+  std::string line;                  ///< the record as one JSON line, no newline
 };
 bool operator==(const BatchRecord& a, const BatchRecord& b);
 std::ostream& operator<<(std::ostream& os, const BatchRecord& r);
