@@ -1,0 +1,41 @@
+// grasp plan: ranked fingertip grasps on one mesh, as JSON.
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/common.hpp"
+#include "cli/plan_options.hpp"
+#include "grasp/io/json_io.hpp"
+#include "grasp/io/plan_json.hpp"
+#include "grasp/plan/plan_mesh.hpp"
+
+namespace grasp::cli {
+namespace {
+
+struct PlanCommandArgs {
+  PlanArgs plan;
+  std::string output;
+};
+
+int run_plan(const PlanCommandArgs& args) {
+  const MeshPlan plan = plan_mesh(build_request(args.plan));
+  for (const std::string& w : plan.warnings) std::cerr << "grasp: warning: " << w << "\n";
+  emit(dump_pretty(plan_json(plan)), args.output);
+  return plan.found() ? kExitOk : kExitNoAnswer;
+}
+
+}  // namespace
+
+Command add_plan_command(CLI::App& app) {
+  auto args = std::make_shared<PlanCommandArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Plan ranked fingertip grasps on a mesh (STL, OBJ, PLY, OFF, glTF, DAE, 3MF...)");
+  cmd->add_option("mesh", args->plan.request.mesh_path, "Mesh file")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Write the JSON here (atomically) instead of standard output");
+  add_plan_options(cmd, &args->plan, /*with_threads=*/true);
+  return {cmd, [args] { return run_plan(*args); }};
+}
+
+}  // namespace grasp::cli

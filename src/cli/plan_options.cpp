@@ -1,0 +1,159 @@
+#include "cli/plan_options.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "cli/common.hpp"
+#include "grasp/io/hand_json.hpp"
+#include "grasp/io/json_io.hpp"
+
+namespace grasp::cli {
+namespace {
+
+const Names<Strategy>& strategy_names() {
+  static const Names<Strategy> kNames{{"random", Strategy::kRandom},
+                                      {"antipodal", Strategy::kAntipodal},
+                                      {"symmetric", Strategy::kSymmetric}};
+  return kNames;
+}
+
+constexpr const char* kWeightNames = "concurrency, axis, friction, force, isotropy";
+const std::pair<const char*, double HeuristicWeights::*> kWeightTerms[] = {
+    {"concurrency", &HeuristicWeights::concurrency},
+    {"axis", &HeuristicWeights::axis},
+    {"friction", &HeuristicWeights::friction},
+    {"force", &HeuristicWeights::force},
+    {"isotropy", &HeuristicWeights::isotropy}};
+
+// Sets one NAME=VALUE term. @throws std::invalid_argument naming --weights.
+void set_weight(const std::string& item, HeuristicWeights* w) {
+  const auto eq = item.find('=');
+  if (eq == std::string::npos)
+    throw std::invalid_argument("--weights: '" + item +
+                                "' is not NAME=VALUE (names: " + std::string(kWeightNames) + ")");
+  const std::string name = item.substr(0, eq);
+  double value;
+  try {
+    value = std::stod(item.substr(eq + 1));
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--weights: " + name + ": not a number");
+  }
+  if (!(value >= 0) || !std::isfinite(value))
+    throw std::invalid_argument("--weights: " + name + ": must be a finite number >= 0");
+  for (const auto& [term, member] : kWeightTerms) {
+    if (name == term) {
+      w->*member = value;
+      return;
+    }
+  }
+  throw std::invalid_argument("--weights: unknown term '" + name + "'; use " + kWeightNames);
+}
+
+// The default weights with the given terms changed; an empty item is skipped.
+HeuristicWeights parse_weights(const std::vector<std::string>& items) {
+  HeuristicWeights w;
+  for (const std::string& item : items)
+    if (!item.empty()) set_weight(item, &w);
+  if (w.concurrency + w.axis + w.friction + w.force + w.isotropy <= 0)
+    throw std::invalid_argument("--weights: at least one weight must be > 0");
+  return w;
+}
+
+void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
+  PlanRequest& r = a->request;
+  cmd->add_option("--units", r.units, "Units of the mesh file: m, cm, mm or in")
+      ->check(CLI::IsMember({"m", "cm", "mm", "in"}))
+      ->default_str("m");
+  cmd->add_option("--scale", a->scale, "Metres per mesh unit (overrides --units)");
+  cmd->add_option("--max-triangles", r.max_triangles, "Refuse meshes with more triangles")
+      ->default_str("5000000");
+  cmd->add_option("--mass", a->mass, "Object mass [kg] (default: density x volume)");
+  cmd->add_option("--density", r.density, "Density [kg/m^3] when --mass is not given")
+      ->check(CLI::PositiveNumber)
+      ->default_str("1000");
+  add_triple_option(
+      cmd, "--gravity", [&r](const Eigen::Vector3d& g) { r.gravity_O = g; },
+      "Gravity X,Y,Z in the mesh frame [m/s^2]")
+      ->default_str("0,0,-9.81");
+  add_triple_option(
+      cmd, "--com", [&r](const Eigen::Vector3d& c) { r.com_O = c; },
+      "Centre of mass X,Y,Z [m] (needed for open meshes)");
+  cmd->add_option("--load", a->load,
+                  "JSON wrench {force, point, couple} the fingers apply, instead of the weight");
+}
+
+void add_sampling_options(CLI::App* cmd, PlanArgs* a) {
+  PlanOptions& p = a->request.plan;
+  cmd->add_option("--fingers", p.sampler.fingers, "Number of fingers, 2 to 5")
+      ->check(CLI::Range(2, 5))
+      ->default_str("3");
+  cmd->add_option("--candidates", p.sampler.candidates, "Candidate contact sets to make")
+      ->check(CLI::Range(1, 10'000'000))
+      ->default_str("1000");
+  cmd->add_option("--seed", p.sampler.seed, "Random seed")->default_str("0");
+  cmd->add_option("--mu", p.sampler.mu, "Friction coefficient at every fingertip")
+      ->check(CLI::PositiveNumber)
+      ->default_str("0.5");
+  cmd->add_option("--safety", p.safety_factor,
+                  "Squeeze for mu/SAFETY, judge slip against mu (1 = the paper exactly)")
+      ->check(CLI::Range(1.0, 100.0))
+      ->default_str("1.25");
+  cmd->add_option("--hand", a->hand,
+                  "Hand preset (three-finger, parallel-jaw) or JSON file; default by --fingers");
+}
+
+void add_ranking_options(CLI::App* cmd, PlanArgs* a, bool with_threads) {
+  PlanOptions& p = a->request.plan;
+  cmd->add_option("--top", p.top, "How many grasps to print")
+      ->check(CLI::Range(1, 1'000'000))
+      ->default_str("10");
+  cmd->add_option_function<std::vector<std::string>>(
+         "--weights",
+         [&p](const std::vector<std::string>& items) { p.weights = parse_weights(items); },
+         "Score weights, e.g. concurrency=0.3,axis=0.3,friction=0.2,force=0.1,isotropy=0.1")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  add_names_option(cmd, "--strategies", p.sampler.strategies, strategy_names(),
+                   "Candidate strategies, comma-separated")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->default_str("random,antipodal,symmetric");
+  if (with_threads)
+    cmd->add_option("--threads", p.threads, "Worker threads (0: all cores)")
+        ->check(CLI::Range(0, 1024))
+        ->default_str("0");
+  add_names_option(cmd, "--method", p.solve.method, method_names(), "Equilibrating forces: I or II")
+      ->default_str("I");
+  add_names_option(cmd, "--interaction", p.solve.interaction, interaction_names(),
+                   "Interaction forces: paper, combinatorial, lp, centroid")
+      ->default_str("paper");
+}
+
+}  // namespace
+
+void add_plan_options(CLI::App* cmd, PlanArgs* args, bool with_threads) {
+  add_mesh_options(cmd, args);
+  add_sampling_options(cmd, args);
+  add_ranking_options(cmd, args, with_threads);
+}
+
+PlanRequest build_request(const PlanArgs& args) {
+  PlanRequest req = args.request;
+  if (args.mass >= 0) {
+    if (!(args.mass > 0)) throw std::invalid_argument("--mass: must be > 0");
+    req.mass = args.mass;
+  }
+  if (args.scale >= 0) {
+    if (!(args.scale > 0)) throw std::invalid_argument("--scale: must be > 0");
+    req.scale = args.scale;
+  }
+  if (!args.load.empty()) {
+    req.load = read_load_file(args.load);
+    req.load_source = args.load;
+  }
+  if (!args.hand.empty()) req.hand = load_hand(args.hand);
+  return req;
+}
+
+}  // namespace grasp::cli

@@ -1,0 +1,29 @@
+#pragma once
+// The plan options that `grasp plan` and `grasp batch` share.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "grasp/plan/plan_mesh.hpp"
+
+namespace grasp::cli {
+
+// What the options fill: the request itself, and the few values that need files
+// or a check after parsing.
+struct PlanArgs {
+  PlanRequest request;  // mesh_path is left to the subcommand
+  double mass{-1};      // [kg]; < 0: not given
+  double scale{-1};     // metres per unit; < 0: not given
+  std::string load;     // --load file
+  std::string hand;     // --hand preset or file
+};
+
+// Adds the plan options to `cmd`; --threads (threads within one plan) only when
+// `with_threads`.
+void add_plan_options(CLI::App* cmd, PlanArgs* args, bool with_threads);
+
+// The request with --mass, --scale, --load and --hand applied.
+// @throws std::invalid_argument naming the option or file.
+PlanRequest build_request(const PlanArgs& args);
+
+}  // namespace grasp::cli
