@@ -12,8 +12,8 @@
 
 namespace grasp {
 
-/// A shard I of N (0 <= I < N): the objects whose path hash (FNV-1a, 64 bit, of
-/// the path as listed) is I modulo N. Independent of listing order.
+/// A shard I of N (0 <= I < N): the objects whose path_hash is I modulo N.
+/// Independent of listing order.
 struct Shard {
   int index{0};
   int count{1};
@@ -21,7 +21,9 @@ struct Shard {
 bool operator==(const Shard& a, const Shard& b);
 std::ostream& operator<<(std::ostream& os, const Shard& s);  ///< "I/N"
 
-/// FNV-1a, 64 bit, of the bytes of `path`.
+/// FNV-1a (64 bit) of the bytes of `path` as listed, but with the offset basis
+/// 1469598103934665603, not FNV's 14695981039346656037 (a digit short). Kept as
+/// is: another basis would move objects between the shards of existing runs.
 std::uint64_t path_hash(const std::string& path);
 bool in_shard(const std::string& path, const Shard& shard);
 /// The paths in `shard`, in their given order.
