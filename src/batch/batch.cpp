@@ -1,14 +1,14 @@
 #include "grasp/batch/batch.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <map>
 #include <mutex>
 #include <unordered_set>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "batch/batch_json.hpp"
 #include "grasp/common/errors.hpp"

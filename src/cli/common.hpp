@@ -2,12 +2,13 @@
 // Shared by the grasp executable's files: exit codes, the subcommands, and the
 // option helpers that sit on top of CLI11.
 
-#include <CLI/CLI.hpp>
-#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
 
 #include "grasp/solve/force_distribution.hpp"
 

@@ -3,11 +3,12 @@
 //   2 invalid input or usage (message on stderr, nothing on stdout),
 //   3 output could not be written, 4 internal error.
 // The subcommands are in solve.cpp, plan.cpp and batch.cpp.
-#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "cli/common.hpp"
 #include "grasp/common/errors.hpp"

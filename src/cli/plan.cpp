@@ -1,8 +1,9 @@
 // grasp plan: ranked fingertip grasps on one mesh, as JSON.
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
 #include "cli/plan_options.hpp"

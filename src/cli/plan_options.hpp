@@ -1,8 +1,9 @@
 #pragma once
 // The plan options that `grasp plan` and `grasp batch` share.
 
-#include <CLI/CLI.hpp>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "grasp/plan/plan_mesh.hpp"
 

@@ -1,11 +1,12 @@
 #include "cli/progress.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 namespace grasp::cli {
 namespace {

@@ -1,8 +1,9 @@
 // grasp solve: the finger forces for given contacts and a load, JSON in and out.
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
 #include "grasp/io/json_io.hpp"

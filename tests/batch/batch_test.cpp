@@ -1,12 +1,12 @@
 #include "grasp/batch/batch.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <atomic>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "batch/batch_test_util.hpp"
 #include "grasp/common/errors.hpp"

@@ -1,13 +1,14 @@
 #pragma once
 // Helpers for the batch stage's tests: a scratch folder, files, the shipped meshes.
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include "grasp/plan/plan_mesh.hpp"
 

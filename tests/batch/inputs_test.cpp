@@ -1,10 +1,10 @@
 #include "grasp/batch/inputs.hpp"
 
-#include <gtest/gtest.h>
-
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "batch/batch_test_util.hpp"
 

@@ -1,12 +1,12 @@
 #include "grasp/batch/record.hpp"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "batch/batch_test_util.hpp"
 #include "grasp/batch/batch.hpp"
