@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "grasp/common/errors.hpp"
+#include "grasp/common/geometry.hpp"
 #include "grasp/common/parallel.hpp"
 #include "grasp/io/file_hash.hpp"
 #include "grasp/mesh/mesh.hpp"
@@ -50,12 +51,9 @@ TriangleMesh load_checked(const PlanRequest& req, MeshPlan* plan) {
   info.vertices = mesh.vertices.size();
   info.units = req.scale ? "scale" : req.units;
   info.scale = lo.scale;
-  info.bbox_min_O = Vector3d::Constant(INFINITY);
-  info.bbox_max_O = Vector3d::Constant(-INFINITY);
-  for (const Vector3d& v : mesh.vertices) {
-    info.bbox_min_O = info.bbox_min_O.cwiseMin(v);
-    info.bbox_max_O = info.bbox_max_O.cwiseMax(v);
-  }
+  const Eigen::AlignedBox3d box = bounding_box(mesh.vertices);
+  info.bbox_min_O = box.min();
+  info.bbox_max_O = box.max();
   info.watertight = check.closed && check.manifold;
   info.reoriented = check.reoriented;
   info.components = check.components;

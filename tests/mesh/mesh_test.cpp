@@ -17,6 +17,9 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
+
+#include "grasp/common/math.hpp"
+#include "support/scratch_dir.hpp"
 #include <unistd.h>
 
 #include "grasp/mesh/mesh.hpp"
@@ -36,30 +39,7 @@ std::string mesh_file(const std::string& name) { return source("meshes/" + name)
 std::string fixture(const std::string& name) { return source("tests/data/mesh/" + name); }
 std::string ycb_dir() { return std::string(GRASP_SOURCE_DIR) + "/../shared/datasets/ycb"; }
 
-/// A fresh folder under the test temp dir, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::path(::testing::TempDir()) /
-            ("grasp_mesh_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string write(const std::string& name, const std::string& bytes) const {
-    std::ofstream out(file(name), std::ios::binary);
-    out << bytes;
-    return file(name);
-  }
-
- private:
-  fs::path path_;
-  static inline int counter_ = 0;
-};
+using testing::ScratchDir;
 
 struct Box {
   Vector3d lo, hi;
@@ -186,7 +166,7 @@ TEST(MeshIoFormats, TheExampleMeshesAreClosedAndOutward) {
     std::size_t triangles;
     double volume;  // [m^3], analytic for the polyhedron
   };
-  const double pi = M_PI;
+  const double pi = kPi;
   const Expect cases[] = {
       {"hex_nut.obj", 120,
        0.01 * (2 * std::sqrt(3.0) * 0.025 * 0.025 - 12 * 0.008 * 0.008 * std::sin(pi / 12))},
@@ -435,7 +415,7 @@ TEST(MeshIoRefuses, Directory) { expect_refusal(source("tests/data/mesh"), "dire
 
 TEST(MeshIoRefuses, UnreadableFile) {
   if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their permissions";
-  TempDir dir;
+  ScratchDir dir;
   const std::string f = dir.write("locked.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   fs::permissions(f, fs::perms::none);
   expect_refusal(f, "cannot open");
@@ -519,9 +499,9 @@ TriangleMesh uv_sphere(double r, int lon, int lat) {
   TriangleMesh m;
   m.vertices.emplace_back(0, 0, -r);
   for (int i = 1; i < lat; ++i) {
-    const double a = -M_PI / 2 + M_PI * i / lat;
+    const double a = -kPi / 2 + kPi * i / lat;
     for (int j = 0; j < lon; ++j) {
-      const double b = 2 * M_PI * j / lon;
+      const double b = 2 * kPi * j / lon;
       m.vertices.emplace_back(r * std::cos(a) * std::cos(b), r * std::cos(a) * std::sin(b),
                               r * std::sin(a));
     }
@@ -541,37 +521,37 @@ TriangleMesh uv_sphere(double r, int lon, int lat) {
 }
 
 TEST(MeshIoSave, RoundTripsObjAndStl) {
-  TempDir dir;
+  ScratchDir dir;
   const TriangleMesh box = load_mesh(mesh_file("box.obj"));
   for (const char* name : {"copy.obj", "copy.STL"}) {
-    save_mesh(box, dir.file(name));
-    const TriangleMesh back = load_mesh(dir.file(name));
+    save_mesh(box, dir.path(name));
+    const TriangleMesh back = load_mesh(dir.path(name));
     expect_the_box(back, name);
     EXPECT_EQ(corner_triangles(back), corner_triangles(box));
   }
-  EXPECT_THROW(save_mesh(box, dir.file("copy.ply")), std::invalid_argument);
-  EXPECT_THROW(save_mesh(box, dir.file("missing_folder/copy.obj")), std::runtime_error);
+  EXPECT_THROW(save_mesh(box, dir.path("copy.ply")), std::invalid_argument);
+  EXPECT_THROW(save_mesh(box, dir.path("missing_folder/copy.obj")), std::runtime_error);
   TriangleMesh bad = box;
   bad.triangles[0][1] = 99;
-  EXPECT_THROW(save_mesh(bad, dir.file("bad.obj")), std::invalid_argument);
+  EXPECT_THROW(save_mesh(bad, dir.path("bad.obj")), std::invalid_argument);
 }
 
 TEST(MeshIoSave, LargeSphereLoadsAndIsRefusedOverTheLimit) {
-  TempDir dir;
+  ScratchDir dir;
   const TriangleMesh s = uv_sphere(0.04, 250, 201);  // 100,000 triangles
   ASSERT_EQ(s.triangles.size(), 100000u);
   for (const char* name : {"sphere.stl", "sphere.obj"}) {
     SCOPED_TRACE(name);
-    save_mesh(s, dir.file(name));
+    save_mesh(s, dir.path(name));
     LoadReport report;
-    const TriangleMesh m = load_mesh(dir.file(name), {}, &report);
+    const TriangleMesh m = load_mesh(dir.path(name), {}, &report);
     EXPECT_EQ(m.triangles.size(), 100000u);
     EXPECT_EQ(m.vertices.size(), s.vertices.size());
     EXPECT_TRUE(IsClosedAndConsistent(m));
     EXPECT_NEAR(signed_volume(m), signed_volume(s), 1e-6 * signed_volume(s));
     LoadOptions o;
     o.max_triangles = 99999;
-    expect_refusal(dir.file(name), "has 100,000 triangles, more than --max-triangles 99,999", o);
+    expect_refusal(dir.path(name), "has 100,000 triangles, more than --max-triangles 99,999", o);
   }
 }
 

@@ -17,7 +17,7 @@ namespace grasp {
 namespace {
 
 using mesh_detail::check_3mf;
-using testing::file_bytes;
+using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
 using testing::Refuses;
@@ -31,7 +31,7 @@ struct Entry {
 /// Writes a zip archive of the entries; returns its path.
 std::string write_zip(const ScratchDir& dir, const std::string& file,
                       const std::vector<Entry>& entries) {
-  const std::string path = dir.file(file);
+  const std::string path = dir.path(file);
   zipFile z = zipOpen64(path.c_str(), APPEND_STATUS_CREATE);
   EXPECT_NE(z, nullptr);
   for (const Entry& e : entries) {
@@ -119,7 +119,7 @@ TEST(Precheck3mf, RefusesDamagedZipArchives) {
   ScratchDir dir;
   const std::string r = rels(model_rel("/3D/3dmodel.model"));
   // A changed byte in a stored entry: it reads, but its CRC fails.
-  std::string bytes = file_bytes(write_zip(dir, "s.3mf", package(r, tetrahedron(""), 0)));
+  std::string bytes = read_file(write_zip(dir, "s.3mf", package(r, tetrahedron(""), 0)));
   bytes[bytes.find("crc-marker")] = 'C';
   const std::string crc = dir.write("crc.3mf", bytes);
   EXPECT_TRUE(Refuses([&] { check_3mf(crc); }, crc,
@@ -130,7 +130,7 @@ TEST(Precheck3mf, RefusesDamagedZipArchives) {
   EXPECT_TRUE(Refuses([&] { check_3mf(cut_end); }, cut_end, "its zip directory is damaged"));
   // The first entry labelled bzip2 (12) in its local header (at 0) and in the
   // directory (minizip writes only stored and deflated entries).
-  bytes = file_bytes(write_zip(dir, "s.3mf", package(r, tetrahedron(""), 0)));
+  bytes = read_file(write_zip(dir, "s.3mf", package(r, tetrahedron(""), 0)));
   bytes[8] = 12;
   bytes[bytes.find("PK\x01\x02") + 10] = 12;
   const std::string bzip2 = dir.write("m.3mf", bytes);

@@ -16,7 +16,7 @@ namespace {
 using mesh_detail::check_collada;
 using mesh_detail::ColladaUnit;
 using mesh_detail::read_collada_unit;
-using testing::file_bytes;
+using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
 using testing::Refuses;
@@ -67,7 +67,7 @@ TEST(PrecheckCollada, ReadsOnlyWhatAssimpReads) {
   ScratchDir dir;
   // Markup inside a comment is not an index list (the hand-written scanner this
   // replaces refused a valid file for the comment below).
-  std::string box = file_bytes(mesh_file("box.dae"));
+  std::string box = read_file(mesh_file("box.dae"));
   box.insert(box.find("<COLLADA"), "<!-- the <p> list holds the triangles -->\n");
   const std::string commented = dir.write("commented.dae", box);
   EXPECT_NO_THROW(check_collada(commented));

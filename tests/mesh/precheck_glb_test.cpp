@@ -12,7 +12,7 @@ namespace grasp {
 namespace {
 
 using mesh_detail::check_glb;
-using testing::file_bytes;
+using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
 using testing::Refuses;
@@ -29,7 +29,7 @@ std::string glb(std::uint32_t version, std::uint32_t length, std::uint32_t json,
   return "glTF" + u32(version) + u32(length) + u32(json) + "JSON" + std::string(pad, ' ');
 }
 
-void check(const std::string& path) { check_glb(path, file_bytes(path).size()); }
+void check(const std::string& path) { check_glb(path, read_file(path).size()); }
 
 TEST(PrecheckGlb, AcceptsWellFormedFiles) {
   EXPECT_NO_THROW(check(mesh_file("box.glb")));

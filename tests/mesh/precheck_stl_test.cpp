@@ -13,7 +13,7 @@ namespace grasp {
 namespace {
 
 using mesh_detail::check_stl;
-using testing::file_bytes;
+using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
 using testing::Refuses;
@@ -24,7 +24,7 @@ const std::string kFacet =
     "endfacet\n";
 
 std::string check(const std::string& path, std::size_t max_triangles = 1000) {
-  return check_stl(path, file_bytes(path).size(), max_triangles);
+  return check_stl(path, read_file(path).size(), max_triangles);
 }
 
 TEST(PrecheckStl, AcceptsWellFormedFiles) {

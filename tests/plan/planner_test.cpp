@@ -124,7 +124,7 @@ TEST(Planner, TwoFingersUseLinesThatCarryTheLoad) {
 TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
   // NOTES.md: the contacts sit 25 mm from the centre at the flats' centres, so the
   // flats are 25 mm out (the apothem) and the corners 25 / cos(30 deg) mm.
-  World w(testing::make_prism(6, 0.025 / std::cos(M_PI / 6), 0.01), hand_preset("three-finger"));
+  World w(testing::make_prism(6, 0.025 / std::cos(kPi / 6), 0.01), hand_preset("three-finger"));
   Wrench twist;
   twist.force_O = Vector3d(0, 0, 10);
   twist.p_OP = Vector3d::Zero();
@@ -174,7 +174,7 @@ TEST(Planner, SplitCollisionTreesDecideLikeOneThreadBuilds) {
   for (int t = 0; t < 300; ++t) {
     std::array<FingerPlacement, 3> f;
     for (int i = 0; i < 3; ++i) {
-      const double a = 2 * M_PI * uniform01(rng), z = 0.08 * (uniform01(rng) - 0.5);
+      const double a = 2 * kPi * uniform01(rng), z = 0.08 * (uniform01(rng) - 0.5);
       f[i].normal_O = Vector3d(std::cos(a), std::sin(a), 0);
       f[i].p_OC = Vector3d(0.03 * std::cos(a), 0.03 * std::sin(a), z);
       // Half the fingers lean back into the object.
