@@ -50,8 +50,9 @@ Reported check_reported(const std::vector<grasp::Contact>& cs, const std::vector
     worst = fn > 0 ? std::max(worst, (F[i] + fn * n).norm() / fn / cs[i].mu) : INFINITY;
   }
   const double size = load.force_O.norm() + scale;
-  r.residual = ((f - load.force_O).norm() + (m - load.moment_about(Vector3d::Zero())).norm() / 0.1) /
-               std::max(size, 1e-300);
+  r.residual =
+      ((f - load.force_O).norm() + (m - load.moment_about(Vector3d::Zero())).norm() / 0.1) /
+      std::max(size, 1e-300);
   r.worst_tan_over_mu = worst;
   return r;
 }
@@ -101,21 +102,24 @@ int main(int argc, char** argv) {
       F.push_back(vec(c["force"]));
       torsion.push_back(c.contains("torsion") ? vec(c["torsion"]) : Vector3d::Zero());
     }
-    const grasp::GraspQuality quality = grasp::grasp_quality(cs.data(), static_cast<int>(cs.size()), com, q);
+    const grasp::GraspQuality quality =
+        grasp::grasp_quality(cs.data(), static_cast<int>(cs.size()), com, q);
     const Reported rep = check_reported(cs, F, load, torsion);
     const double opt_mu = optimum(cs, load, mu), opt_margin = optimum(cs, load, mu / safety);
-    json out = {{"rank", g["rank"]},
-                {"score", g["score"]},
-                {"planner_holds", g["holds"]},
-                {"force_closure", quality.force_closure},
-                {"epsilon", quality.epsilon},
-                {"load_feasible", std::isfinite(opt_mu)},
-                {"optimum_at_mu", std::isfinite(opt_mu) ? json(opt_mu) : json(nullptr)},
-                {"optimum_at_margin", std::isfinite(opt_margin) ? json(opt_margin) : json(nullptr)},
-                {"reported_residual", rep.residual},
-                {"reported_worst_tan_over_mu", std::isfinite(rep.worst_tan_over_mu) ? json(rep.worst_tan_over_mu) : json(nullptr)},
-                {"reported_slip_free", rep.residual < 1e-6 && rep.worst_tan_over_mu <= 1 + 1e-6},
-                {"reported_max_normal_force", rep.max_normal_force}};
+    json out = {
+        {"rank", g["rank"]},
+        {"score", g["score"]},
+        {"planner_holds", g["holds"]},
+        {"force_closure", quality.force_closure},
+        {"epsilon", quality.epsilon},
+        {"load_feasible", std::isfinite(opt_mu)},
+        {"optimum_at_mu", std::isfinite(opt_mu) ? json(opt_mu) : json(nullptr)},
+        {"optimum_at_margin", std::isfinite(opt_margin) ? json(opt_margin) : json(nullptr)},
+        {"reported_residual", rep.residual},
+        {"reported_worst_tan_over_mu",
+         std::isfinite(rep.worst_tan_over_mu) ? json(rep.worst_tan_over_mu) : json(nullptr)},
+        {"reported_slip_free", rep.residual < 1e-6 && rep.worst_tan_over_mu <= 1 + 1e-6},
+        {"reported_max_normal_force", rep.max_normal_force}};
     std::cout << out.dump() << "\n";
   }
   return 0;

@@ -21,8 +21,7 @@ constexpr int kPool = 1024;
 
 void run_kw(benchmark::State& state, Method method) {
   const int n = static_cast<int>(state.range(0));
-  const std::vector<Problem> pool =
-      testing::random_problems(n, kPool, kSeed, testing::kOnSphere);
+  const std::vector<Problem> pool = testing::random_problems(n, kPool, kSeed, testing::kOnSphere);
   SolveOptions options;
   options.method = method;
   ForceDistribution d;

@@ -30,7 +30,8 @@ mode_t current_umask() {
   char line[256];
   unsigned mask = 0;
   bool found = false;
-  while (!found && std::fgets(line, sizeof line, f)) found = std::sscanf(line, "Umask: %o", &mask) == 1;
+  while (!found && std::fgets(line, sizeof line, f))
+    found = std::sscanf(line, "Umask: %o", &mask) == 1;
   std::fclose(f);
   return found ? static_cast<mode_t>(mask) : kUmaskAtStartup;
 }

@@ -67,8 +67,10 @@ HandModel parse_hand_json(const std::string& text, const std::string& source) {
                                 "); fix the syntax at that byte");
   }
   if (!j.is_object())
-    throw std::invalid_argument(source + ": must be a JSON object {\"name\": ..., "
-                                "\"finger_radius\": ...}, got " + type_of(j));
+    throw std::invalid_argument(source +
+                                ": must be a JSON object {\"name\": ..., "
+                                "\"finger_radius\": ...}, got " +
+                                type_of(j));
   HandModel h;
   auto get = [&](const char* key) -> const json* {
     const auto it = j.find(key);
@@ -81,13 +83,16 @@ HandModel parse_hand_json(const std::string& text, const std::string& source) {
   }
   if (const json* v = get("min_fingers")) h.min_fingers = read_int(*v, source, "min_fingers");
   if (const json* v = get("max_fingers")) h.max_fingers = read_int(*v, source, "max_fingers");
-  if (const json* v = get("finger_radius")) h.finger_radius = read_double(*v, source, "finger_radius");
-  if (const json* v = get("finger_length")) h.finger_length = read_double(*v, source, "finger_length");
+  if (const json* v = get("finger_radius"))
+    h.finger_radius = read_double(*v, source, "finger_radius");
+  if (const json* v = get("finger_length"))
+    h.finger_length = read_double(*v, source, "finger_length");
   if (const json* v = get("aperture")) h.aperture = read_double(*v, source, "aperture");
   if (const json* v = get("clearance")) h.clearance = read_double(*v, source, "clearance");
   if (const json* v = get("has_palm")) h.has_palm = read_bool(*v, source, "has_palm");
   if (const json* v = get("palm_radius")) h.palm_radius = read_double(*v, source, "palm_radius");
-  if (const json* v = get("palm_thickness")) h.palm_thickness = read_double(*v, source, "palm_thickness");
+  if (const json* v = get("palm_thickness"))
+    h.palm_thickness = read_double(*v, source, "palm_thickness");
   if (const json* v = get("palm_offset")) h.palm_offset = read_double(*v, source, "palm_offset");
   validate_hand(h, source);
   return h;

@@ -30,8 +30,7 @@ std::string type_of(const json& j) {
 }
 
 double read_number(const json& j, const std::string& source, const std::string& field) {
-  if (!j.is_number())
-    fail(source, field, "must be a number, got " + type_of(j) + " " + j.dump());
+  if (!j.is_number()) fail(source, field, "must be a number, got " + type_of(j) + " " + j.dump());
   const double x = j.get<double>();
   if (!std::isfinite(x)) fail(source, field, "must be finite, got " + j.dump());
   return x;
@@ -58,8 +57,9 @@ void dump_into(const ordered_json& j, int depth, std::string* out) {
   const auto scalar_array = [](const ordered_json& a) {
     for (const auto& x : a)
       if (x.is_structured() && !(x.is_array() && x.size() <= 4 &&
-                                 std::all_of(x.begin(), x.end(),
-                                             [](const ordered_json& y) { return y.is_primitive(); })))
+                                 std::all_of(x.begin(), x.end(), [](const ordered_json& y) {
+                                   return y.is_primitive();
+                                 })))
         return false;
     return true;
   };
@@ -159,8 +159,8 @@ Wrench read_load_file(const std::string& path) {
 
 SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
   if (!doc.is_object())
-    fail(source, "(top level)", "must be a JSON object with \"contacts\" and \"load\", got " +
-                                    type_of(doc));
+    fail(source, "(top level)",
+         "must be a JSON object with \"contacts\" and \"load\", got " + type_of(doc));
   SolveProblem p;
   double mu_default = kNaN;
   if (const json* mu = find(doc, "mu")) {
@@ -173,8 +173,7 @@ SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
   if (!contacts->is_array())
     fail(source, "contacts", "must be an array, got " + type_of(*contacts));
   if (contacts->size() < 2)
-    fail(source, "contacts",
-         "need at least 2 contacts, got " + std::to_string(contacts->size()));
+    fail(source, "contacts", "need at least 2 contacts, got " + std::to_string(contacts->size()));
   if (contacts->size() > static_cast<size_t>(kMaxContacts))
     fail(source, "contacts",
          "at most " + std::to_string(kMaxContacts) + " contacts are supported, got " +
@@ -206,7 +205,8 @@ SolveProblem parse_solve_problem(const json& doc, const std::string& source) {
 
   const json* load = find(doc, "load");
   if (!load)
-    fail(source, "load", "missing; give {\"force\": [fx,fy,fz], \"point\": [..], \"couple\": [..]}");
+    fail(source, "load",
+         "missing; give {\"force\": [fx,fy,fz], \"point\": [..], \"couple\": [..]}");
   p.load = parse_wrench(*load, source, "load");
 
   try {
@@ -229,7 +229,8 @@ ordered_json wrench_axis_json(const WrenchAxis& a) {
 
 ordered_json matrix_json(const Eigen::Matrix3d& R) {
   ordered_json rows = ordered_json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back({num_json(R(r, 0)), num_json(R(r, 1)), num_json(R(r, 2))});
+  for (int r = 0; r < 3; ++r)
+    rows.push_back({num_json(R(r, 0)), num_json(R(r, 1)), num_json(R(r, 2))});
   return rows;
 }
 

@@ -65,7 +65,8 @@ ordered_json stats_json(const MeshPlan& plan) {
   for (Strategy s : {Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric})
     made[to_string(s)] = st.sampler.made[static_cast<int>(s)];
   ordered_json rejected;
-  for (int r = 1; r < kRejectionCount; ++r) rejected[to_string(static_cast<Rejection>(r))] = st.rejected[r];
+  for (int r = 1; r < kRejectionCount; ++r)
+    rejected[to_string(static_cast<Rejection>(r))] = st.rejected[r];
   rejected["infeasible"] = st.infeasible;
   ordered_json j = {{"candidates", st.candidates},
                     {"made", made},
@@ -111,17 +112,19 @@ ordered_json grasp_json(const PlannedGrasp& g, int rank, double mu) {
   j["score"] = g.score;
   j["holds"] = holds(g.terms);
   j["strategy"] = to_string(g.strategy);
-  j["heuristic"] = {{"normal_concurrency_deg", num_json(g.terms.normal_concurrency_deg)},
-                    {"axis_offset", num_json(g.terms.axis_offset)},
-                    {"worst_friction_ratio", num_json(g.terms.worst_friction_ratio)},
-                    {"max_finger_force", num_json(g.terms.max_finger_force)},
-                    {"grasp_matrix_min_singular_value", num_json(g.terms.grasp_matrix_min_singular_value)}};
+  j["heuristic"] = {
+      {"normal_concurrency_deg", num_json(g.terms.normal_concurrency_deg)},
+      {"axis_offset", num_json(g.terms.axis_offset)},
+      {"worst_friction_ratio", num_json(g.terms.worst_friction_ratio)},
+      {"max_finger_force", num_json(g.terms.max_finger_force)},
+      {"grasp_matrix_min_singular_value", num_json(g.terms.grasp_matrix_min_singular_value)}};
   j["centroid"] = vec_json(g.forces.centroid_O);
   j["wrench_axis"] = wrench_axis_json(g.forces.axis);
   const Eigen::Quaterniond& q = g.pose.q_OH;
-  j["pose"] = {{"position", vec_json(g.pose.p_OH)},
-               {"quaternion_xyzw", {num_json(q.x()), num_json(q.y()), num_json(q.z()), num_json(q.w())}},
-               {"matrix", matrix_json(g.pose.R_OH)}};
+  j["pose"] = {
+      {"position", vec_json(g.pose.p_OH)},
+      {"quaternion_xyzw", {num_json(q.x()), num_json(q.y()), num_json(q.z()), num_json(q.w())}},
+      {"matrix", matrix_json(g.pose.R_OH)}};
   j["scale"] = num_json(g.forces.scale);
   ordered_json contacts = ordered_json::array();
   for (int i = 0; i < g.n; ++i) contacts.push_back(contact_json(g, i, mu));

@@ -16,12 +16,12 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Dense>
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <Eigen/Dense>
+#include <assimp/Importer.hpp>
 
 #include "mesh/assimp_log.hpp"
 #include "mesh/common.hpp"

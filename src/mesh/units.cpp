@@ -67,8 +67,8 @@ std::optional<std::string> threemf_unit_warning(const std::optional<std::string>
 
 }  // namespace
 
-double check_declared_unit(const std::string& path, const Precheck& pre, bool collada,
-                           double scale, LoadReport* rep) {
+double check_declared_unit(const std::string& path, const Precheck& pre, bool collada, double scale,
+                           LoadReport* rep) {
   std::optional<std::string> warning;
   double undo = 1.0;
   if (collada && rep->format == "zae") {

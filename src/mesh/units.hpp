@@ -18,7 +18,7 @@ namespace grasp::mesh_detail {
 /// @param rep      with `format` set
 /// @return the COLLADA unit [m per file unit], which assimp applied at the root
 ///   node and the loader undoes; 1 for other formats and for .zae.
-double check_declared_unit(const std::string& path, const Precheck& pre, bool collada,
-                           double scale, LoadReport* rep);
+double check_declared_unit(const std::string& path, const Precheck& pre, bool collada, double scale,
+                           LoadReport* rep);
 
 }  // namespace grasp::mesh_detail

@@ -28,9 +28,9 @@ HandModel checked_hand(const PlanRequest& req) {
     throw InputError("--fingers: must be 2 to 5, got " + std::to_string(n));
   HandModel hand = req.hand ? *req.hand : default_hand(n);
   if (n < hand.min_fingers || n > hand.max_fingers)
-    throw InputError("--fingers: hand '" + hand.name + "' takes " + std::to_string(hand.min_fingers) +
-                     " to " + std::to_string(hand.max_fingers) + " fingers, got " +
-                     std::to_string(n) + "; choose another --hand or --fingers");
+    throw InputError("--fingers: hand '" + hand.name + "' takes " +
+                     std::to_string(hand.min_fingers) + " to " + std::to_string(hand.max_fingers) +
+                     " fingers, got " + std::to_string(n) + "; choose another --hand or --fingers");
   return hand;
 }
 
@@ -67,14 +67,16 @@ void mass_properties_of(const TriangleMesh& mesh, const PlanRequest& req, MeshPl
   if (info.watertight) {
     const MassProperties mp = mass_properties(mesh);
     if (!(mp.volume > 1e-15 * std::pow((info.bbox_max_O - info.bbox_min_O).norm(), 3)))
-      throw InputError(req.mesh_path + ": the mesh encloses zero volume (flat or "
+      throw InputError(req.mesh_path +
+                       ": the mesh encloses zero volume (flat or "
                        "self-cancelling); give a solid object");
     info.volume = mp.volume;
     info.center_of_mass_O = mp.center_of_mass_O;
   } else {
-    plan->warnings.push_back(req.mesh_path +
-                             ": the mesh is not closed (or not manifold); planning it as a surface, "
-                             "and its mass properties come from --com and --mass");
+    plan->warnings.push_back(
+        req.mesh_path +
+        ": the mesh is not closed (or not manifold); planning it as a surface, "
+        "and its mass properties come from --com and --mass");
     if (!req.com_O && !req.load)
       throw InputError(req.mesh_path +
                        ": open mesh: its centre of mass is unknown; give --com X,Y,Z "
@@ -92,10 +94,13 @@ PlanLoad object_load(const PlanRequest& req, const MeshInfo& info) {
     load.file = req.load_source;
     return load;
   }
-  if (req.mass) load.mass = *req.mass;
-  else if (info.watertight) load.mass = req.density * info.volume;
+  if (req.mass)
+    load.mass = *req.mass;
+  else if (info.watertight)
+    load.mass = req.density * info.volume;
   else
-    throw InputError(req.mesh_path + ": open mesh: give --mass (its volume, and so "
+    throw InputError(req.mesh_path +
+                     ": open mesh: give --mass (its volume, and so "
                      "--density, is undefined)");
   load.gravity_O = req.gravity_O;
   load.wrench.force_O = -load.mass * req.gravity_O;
@@ -114,8 +119,10 @@ SearchTrees build_trees(const TriangleMesh& mesh, const HandModel& hand, int thr
   SearchTrees trees;
   const bool one_thread = threads == 1;
   parallel_for(2, one_thread ? 1 : 2, [&](std::size_t task) {
-    if (task == 0) trees.reach = std::make_unique<Reachability>(mesh, hand, one_thread ? 1 : 0);
-    else trees.surface = std::make_unique<Surface>(mesh);
+    if (task == 0)
+      trees.reach = std::make_unique<Reachability>(mesh, hand, one_thread ? 1 : 0);
+    else
+      trees.surface = std::make_unique<Surface>(mesh);
   });
   return trees;
 }

@@ -27,8 +27,7 @@ std::string num(double x) {
   return os.str();
 }
 
-void require_positive(double x, const std::string& source, const char* field,
-                      const char* example) {
+void require_positive(double x, const std::string& source, const char* field, const char* example) {
   if (!std::isfinite(x) || !(x > 0.0))
     fail(source, field,
          "must be a positive finite length in metres, got " + num(x) + "; use e.g. " + example);
@@ -63,8 +62,8 @@ HandModel hand_preset(const std::string& name) {
     h.palm_radius = 0.03;
     h.palm_offset = 0.07;
   } else {
-    throw std::invalid_argument("unknown hand preset '" + name + "'; the presets are: " +
-                                preset_list());
+    throw std::invalid_argument("unknown hand preset '" + name +
+                                "'; the presets are: " + preset_list());
   }
   return h;
 }
@@ -93,11 +92,16 @@ void validate_hand(const HandModel& h, const std::string& source) {
 
 const char* to_string(Rejection r) {
   switch (r) {
-    case Rejection::kNone: return "none";
-    case Rejection::kOutOfSpan: return "out_of_span";
-    case Rejection::kFingerHitsObject: return "finger_hits_object";
-    case Rejection::kFingersCollide: return "fingers_collide";
-    case Rejection::kPalmHitsObject: return "palm_hits_object";
+    case Rejection::kNone:
+      return "none";
+    case Rejection::kOutOfSpan:
+      return "out_of_span";
+    case Rejection::kFingerHitsObject:
+      return "finger_hits_object";
+    case Rejection::kFingersCollide:
+      return "fingers_collide";
+    case Rejection::kPalmHitsObject:
+      return "palm_hits_object";
   }
   return "unknown";
 }

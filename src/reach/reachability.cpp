@@ -10,13 +10,13 @@
 #include <thread>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+#include <Eigen/Geometry>
 
 #include "grasp/common/frames.hpp"
 #include "grasp/common/geometry.hpp"
@@ -116,7 +116,8 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
     throw std::invalid_argument("Reachability: the mesh has no triangles");
   const int nv = static_cast<int>(mesh.vertices.size());
   for (const auto& v : mesh.vertices)
-    if (!v.allFinite()) throw std::invalid_argument("Reachability: the mesh has a non-finite vertex");
+    if (!v.allFinite())
+      throw std::invalid_argument("Reachability: the mesh has a non-finite vertex");
   std::vector<fcl::Triangle> tris;
   tris.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
@@ -142,8 +143,9 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
       return mesh.vertices[t[0]](axis) + mesh.vertices[t[1]](axis) + mesh.vertices[t[2]](axis);
     };
     const auto mid = tris.begin() + static_cast<std::ptrdiff_t>(tris.size() / 2);
-    std::nth_element(tris.begin(), mid, tris.end(),
-                     [&](const fcl::Triangle& a, const fcl::Triangle& b) { return key(a) < key(b); });
+    std::nth_element(
+        tris.begin(), mid, tris.end(),
+        [&](const fcl::Triangle& a, const fcl::Triangle& b) { return key(a) < key(b); });
     parts[0].assign(tris.begin(), mid);
     parts[1].assign(mid, tris.end());
   }
@@ -152,7 +154,8 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
   auto build = [&](int c) {
     auto bvh = std::make_unique<Bvh>();
     if (bvh->beginModel(static_cast<int>(parts[c].size()), nv) == fcl::BVH_OK &&
-        bvh->addSubModel(mesh.vertices, parts[c]) == fcl::BVH_OK && bvh->endModel() == fcl::BVH_OK) {
+        bvh->addSubModel(mesh.vertices, parts[c]) == fcl::BVH_OK &&
+        bvh->endModel() == fcl::BVH_OK) {
       bvh->computeLocalAABB();
       m.bvhs[c] = std::move(bvh);
       built[c] = true;
@@ -195,10 +198,9 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
   const HandModel& h = hand_;
   if (fingers == nullptr) throw std::invalid_argument("Reachability::check: fingers is null");
   if (n < h.min_fingers || n > h.max_fingers)
-    throw std::invalid_argument("Reachability::check: hand '" + h.name + "' takes " +
-                                std::to_string(h.min_fingers) + ".." +
-                                std::to_string(h.max_fingers) + " fingers, got " +
-                                std::to_string(n));
+    throw std::invalid_argument(
+        "Reachability::check: hand '" + h.name + "' takes " + std::to_string(h.min_fingers) + ".." +
+        std::to_string(h.max_fingers) + " fingers, got " + std::to_string(n));
   // (1) Span.
   const double ap2 = h.aperture * h.aperture;
   for (int i = 0; i < n; ++i)
@@ -212,7 +214,8 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
 
   // (2) Each finger vs the object.
   for (int i = 0; i < n; ++i)
-    if (hits(impl_->finger, capsule_pose(g[i], h), impl_->bvhs)) return Rejection::kFingerHitsObject;
+    if (hits(impl_->finger, capsule_pose(g[i], h), impl_->bvhs))
+      return Rejection::kFingerHitsObject;
 
   // (3) Finger pairs: capsules of equal radius r meet iff their axes come closer than 2r.
   const double d2 = 4.0 * h.finger_radius * h.finger_radius;

@@ -47,9 +47,9 @@ bool inside_polyline(const std::vector<Vector3d>& poly, const Vector3d& e1, cons
 
 // The line the antipodal and symmetric strategies aim at, and a frame about it.
 struct AimAxis {
-  Vector3d u_O{0.0, 0.0, 1.0};  // unit direction
-  Vector3d p_OA{kNaN, kNaN, kNaN};  // the axis point nearest the centre of mass [m]
-  bool perpendicular_only{false};   // lines must cross the axis at right angles
+  Vector3d u_O{0.0, 0.0, 1.0};            // unit direction
+  Vector3d p_OA{kNaN, kNaN, kNaN};        // the axis point nearest the centre of mass [m]
+  bool perpendicular_only{false};         // lines must cross the axis at right angles
   double along_lo{kNaN}, along_hi{kNaN};  // the object's extent along u_O from p_OA [m]
   Vector3d e1_O{kNaN, kNaN, kNaN}, e2_O{kNaN, kNaN, kNaN};  // complete u_O to a basis
 };
@@ -84,8 +84,8 @@ AimAxis aim_axis(const Surface& surface, const Wrench& load, const Vector3d& p_O
 struct Aim {
   const Surface& surface;
   AimAxis axis;
-  double diagonal{kNaN};  // of the mesh's bounding box [m]: rays start this far out
-  double cone{kNaN};      // friction cone half-angle atan(mu) [rad]
+  double diagonal{kNaN};       // of the mesh's bounding box [m]: rays start this far out
+  double cone{kNaN};           // friction cone half-angle atan(mu) [rad]
   std::vector<double> levels;  // the symmetric strategy's cross-sections, along u_O [m]
 
   // The outermost surface point on the line a + t d, t > 0 side.
@@ -108,8 +108,10 @@ std::vector<double> symmetric_levels(const Aim& aim, SamplerStats* stats) {
     bool encloses = false;
     for (const auto& loop : aim.surface.slice(x.u_O, x.u_O.dot(a)))
       if (loop.size() >= 3 && inside_polyline(loop, x.e1_O, x.e2_O, a)) encloses = true;
-    if (encloses) levels.push_back(t);
-    else ++stats->slice_missed;
+    if (encloses)
+      levels.push_back(t);
+    else
+      ++stats->slice_missed;
   }
   return levels;
 }
@@ -187,10 +189,10 @@ Tally sample_aimed(const Aim& aim, Strategy strategy, int n, int quota, std::mt1
   Tally tally;
   while (tally.made < quota && tally.attempts < max_attempts && !(symmetric && levels.empty())) {
     ++tally.attempts;
-    const double t =
-        symmetric
-            ? levels[std::min(levels.size() - 1, static_cast<size_t>(uniform01(rng) * levels.size()))]
-            : x.along_lo + (x.along_hi - x.along_lo) * (0.2 + 0.6 * uniform01(rng));
+    const double t = symmetric
+                         ? levels[std::min(levels.size() - 1,
+                                           static_cast<size_t>(uniform01(rng) * levels.size()))]
+                         : x.along_lo + (x.along_hi - x.along_lo) * (0.2 + 0.6 * uniform01(rng));
     const Vector3d a = aim.axis_point(t);
     CandidateSet set;
     set.strategy = strategy;
@@ -235,8 +237,11 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
   if (active.empty() || options.candidates <= 0) return out;
   out.reserve(options.candidates);
 
-  Aim aim{surface, aim_axis(surface, load, p_Ocom),
-          bounding_box(surface.mesh().vertices).diagonal().norm(), std::atan(options.mu), {}};
+  Aim aim{surface,
+          aim_axis(surface, load, p_Ocom),
+          bounding_box(surface.mesh().vertices).diagonal().norm(),
+          std::atan(options.mu),
+          {}};
   if (std::find(active.begin(), active.end(), Strategy::kSymmetric) != active.end())
     aim.levels = symmetric_levels(aim, stats);
 

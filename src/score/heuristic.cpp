@@ -12,7 +12,8 @@ namespace grasp {
 
 std::ostream& operator<<(std::ostream& os, const HeuristicTerms& t) {
   return os << "HeuristicTerms{concurrency_deg=" << t.normal_concurrency_deg
-            << ", axis_offset=" << t.axis_offset << ", worst_friction_ratio=" << t.worst_friction_ratio
+            << ", axis_offset=" << t.axis_offset
+            << ", worst_friction_ratio=" << t.worst_friction_ratio
             << ", max_finger_force=" << t.max_finger_force
             << ", sigma_min=" << t.grasp_matrix_min_singular_value
             << ", sigma_max=" << t.grasp_matrix_max_singular_value << "}";
@@ -29,8 +30,10 @@ HeuristicTerms heuristic_terms(const Contact* contacts, int n, const ForceDistri
     const double cosine = std::clamp(contacts[i].normal_O.dot(r.normalized()), -1.0, 1.0);
     worst_angle = std::max(worst_angle, std::acos(cosine) * 180.0 / kPi);
     const ContactForces& c = d.contacts[i];
-    if (std::isnan(c.tan_phi_actual)) pulls = true;
-    else worst_ratio = std::max(worst_ratio, c.tan_phi_actual / contacts[i].mu);
+    if (std::isnan(c.tan_phi_actual))
+      pulls = true;
+    else
+      worst_ratio = std::max(worst_ratio, c.tan_phi_actual / contacts[i].mu);
     max_force = std::max(max_force, c.force_O.norm());
   }
   const double L = std::sqrt(L2 / n);

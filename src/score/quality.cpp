@@ -18,7 +18,9 @@ namespace grasp {
 namespace {
 
 void check(const Contact* contacts, int n, const QualityOptions& o) {
-  if (n < 1) throw std::invalid_argument("grasp quality: needs at least 1 contact, got " + std::to_string(n));
+  if (n < 1)
+    throw std::invalid_argument("grasp quality: needs at least 1 contact, got " +
+                                std::to_string(n));
   if (o.pyramid_sides < 3)
     throw std::invalid_argument("grasp quality: pyramid_sides must be >= 3, got " +
                                 std::to_string(o.pyramid_sides));
@@ -38,8 +40,8 @@ void check(const Contact* contacts, int n, const QualityOptions& o) {
 }
 
 // The primitive wrenches, six coordinates each, one after another (qhull's layout).
-std::vector<double> primitive_wrenches(const Contact* contacts, int n, const Eigen::Vector3d& p_Oref,
-                                       const QualityOptions& o) {
+std::vector<double> primitive_wrenches(const Contact* contacts, int n,
+                                       const Eigen::Vector3d& p_Oref, const QualityOptions& o) {
   const int m = o.pyramid_sides;
   std::vector<double> w;
   w.reserve(static_cast<size_t>(n) * m * 6 * 2);

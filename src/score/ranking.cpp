@@ -12,7 +12,9 @@ std::ostream& operator<<(std::ostream& os, const GraspAssessment& a) {
             << ", capacity=" << a.capacity << "}";
 }
 
-int tier(const GraspAssessment& a) { return 2 * static_cast<int>(a.holds) + static_cast<int>(a.force_closure); }
+int tier(const GraspAssessment& a) {
+  return 2 * static_cast<int>(a.holds) + static_cast<int>(a.force_closure);
+}
 
 double ranking_score(const GraspAssessment& a, double posture, const RankingWeights& w,
                      double load_magnitude) {
@@ -23,7 +25,9 @@ double ranking_score(const GraspAssessment& a, double posture, const RankingWeig
                              ? load_magnitude / (load_magnitude + a.max_normal_force)
                              : 0.0;
   const double total = w.posture + w.epsilon + w.force;
-  const double s = total > 0.0 ? (w.posture * s_posture + w.epsilon * s_epsilon + w.force * s_force) / total : 0.0;
+  const double s = total > 0.0
+                       ? (w.posture * s_posture + w.epsilon * s_epsilon + w.force * s_force) / total
+                       : 0.0;
   return (tier(a) + s) / 4.0;
 }
 

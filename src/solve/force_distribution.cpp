@@ -80,8 +80,7 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 // Friction angle against the true unit normal n: one sqrt, one division.
-inline void actual_friction(const Contact& c, double Fx, double Fy, double Fz,
-                            ContactForces* out) {
+inline void actual_friction(const Contact& c, double Fx, double Fy, double Fz, ContactForces* out) {
   const double nx = c.normal_O.x(), ny = c.normal_O.y(), nz = c.normal_O.z();
   const double Fn = -(Fx * nx + Fy * ny + Fz * nz);  // inward component
   const double tang = std::sqrt(std::max(Fx * Fx + Fy * Fy + Fz * Fz - Fn * Fn, 0.0));
@@ -260,10 +259,10 @@ bool solve_fast(const Contact* contacts, const Wrench& load, double tolerance,
   d.interaction_used = Interaction::kPaper;
   // Equilibrium holds by construction here; the residual is measured all the same.
   const double L = std::sqrt(L2 * inv_n);
-  d.residual_force = std::sqrt((sFx - Fx) * (sFx - Fx) + (sFy - Fy) * (sFy - Fy) +
-                               (sFz - Fz) * (sFz - Fz));
-  d.residual_moment = std::sqrt((sMx - Mx) * (sMx - Mx) + (sMy - My) * (sMy - My) +
-                                (sMz - Mz) * (sMz - Mz));
+  d.residual_force =
+      std::sqrt((sFx - Fx) * (sFx - Fx) + (sFy - Fy) * (sFy - Fy) + (sFz - Fz) * (sFz - Fz));
+  d.residual_moment =
+      std::sqrt((sMx - Mx) * (sMx - Mx) + (sMy - My) * (sMy - My) + (sMz - Mz) * (sMz - Mz));
   // The squeeze s L n stands in for sum |F_i| (= s sum d_i plus the smaller
   // equilibrating part), which the general path measures exactly.
   const double scale = f + std::sqrt(m2) / L + s * L * n;
@@ -277,17 +276,25 @@ bool solve_fast(const Contact* contacts, const Wrench& load, double tolerance,
 }
 
 // Dispatches to the unrolled fast path for n = 2..8; false when it does not apply.
-bool solve_fast_dispatch(const Contact* contacts, int n, const Wrench& load,
-                         double tolerance, ForceDistribution* out) {
+bool solve_fast_dispatch(const Contact* contacts, int n, const Wrench& load, double tolerance,
+                         ForceDistribution* out) {
   switch (n) {
-    case 2: return solve_fast<2>(contacts, load, tolerance, out);
-    case 3: return solve_fast<3>(contacts, load, tolerance, out);
-    case 4: return solve_fast<4>(contacts, load, tolerance, out);
-    case 5: return solve_fast<5>(contacts, load, tolerance, out);
-    case 6: return solve_fast<6>(contacts, load, tolerance, out);
-    case 7: return solve_fast<7>(contacts, load, tolerance, out);
-    case 8: return solve_fast<8>(contacts, load, tolerance, out);
-    default: return false;
+    case 2:
+      return solve_fast<2>(contacts, load, tolerance, out);
+    case 3:
+      return solve_fast<3>(contacts, load, tolerance, out);
+    case 4:
+      return solve_fast<4>(contacts, load, tolerance, out);
+    case 5:
+      return solve_fast<5>(contacts, load, tolerance, out);
+    case 6:
+      return solve_fast<6>(contacts, load, tolerance, out);
+    case 7:
+      return solve_fast<7>(contacts, load, tolerance, out);
+    case 8:
+      return solve_fast<8>(contacts, load, tolerance, out);
+    default:
+      return false;
   }
 }
 
@@ -297,10 +304,10 @@ void solve_force_distribution(const Contact* contacts, int n, const Wrench& load
                               const SolveOptions& options, ForceDistribution* out) {
   // The paper's own case (n <= 4, one interaction degree of freedom) and the
   // centroid rule take the scalar fast path; everything else the general one.
-  const bool fast = options.method == Method::kI &&
-                    (options.interaction == Interaction::kCentroid ||
-                     (n <= 3 && options.interaction != Interaction::kLp) ||
-                     (n == 4 && options.interaction == Interaction::kPaper));
+  const bool fast =
+      options.method == Method::kI && (options.interaction == Interaction::kCentroid ||
+                                       (n <= 3 && options.interaction != Interaction::kLp) ||
+                                       (n == 4 && options.interaction == Interaction::kPaper));
   if (fast && solve_fast_dispatch(contacts, n, load, options.feasibility_tolerance, out)) {
     out->interaction_used = options.interaction;
     return;
@@ -308,8 +315,8 @@ void solve_force_distribution(const Contact* contacts, int n, const Wrench& load
   detail::solve_general(contacts, n, load, options, out);
 }
 
-ForceDistribution solve_force_distribution(const std::vector<Contact>& contacts,
-                                           const Wrench& load, const SolveOptions& options) {
+ForceDistribution solve_force_distribution(const std::vector<Contact>& contacts, const Wrench& load,
+                                           const SolveOptions& options) {
   const int n = static_cast<int>(contacts.size());
   validate_problem(contacts.data(), n, load);
   ForceDistribution d;

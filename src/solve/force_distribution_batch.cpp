@@ -103,12 +103,12 @@ constexpr double kDegenerate = 1e-12;  // as detail::kDegenerate (src/solve/solv
 
 // The kernel's arguments (restrict: inputs and outputs never overlap).
 #define GRASP_BATCH_PARAMS                                                                   \
-  std::size_t count, std::size_t stride, double tolerance, const double* __restrict px,      \
-      const double* __restrict py, const double* __restrict pz, const double* __restrict mu, \
-      const double* __restrict fx, const double* __restrict fy, const double* __restrict fz, \
-      const double* __restrict mx, const double* __restrict my, const double* __restrict mz, \
-      double* __restrict oFx, double* __restrict oFy, double* __restrict oFz,                \
-      double* __restrict oFI, double* __restrict otan, double* __restrict oscale
+  std::size_t count, std::size_t stride, double tolerance, const double *__restrict px,      \
+      const double *__restrict py, const double *__restrict pz, const double *__restrict mu, \
+      const double *__restrict fx, const double *__restrict fy, const double *__restrict fz, \
+      const double *__restrict mx, const double *__restrict my, const double *__restrict mz, \
+      double *__restrict oFx, double *__restrict oFy, double *__restrict oFz,                \
+      double *__restrict oFI, double *__restrict otan, double *__restrict oscale
 #define GRASP_BATCH_ARGS \
   count, stride, tolerance, px, py, pz, mu, fx, fy, fz, mx, my, mz, oFx, oFy, oFz, oFI, otan, oscale
 

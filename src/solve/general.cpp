@@ -71,8 +71,8 @@ bool combinatorial_interaction(const Vector3d* e, const double* req, int n, doub
   const double top = eig.eigenvalues().maxCoeff();
   int k = 0;
   for (int j = 0; j < 3; ++j) k += eig.eigenvalues()(j) > 1e-10 * top;
-  const int free_count = k;            // solved by elimination
-  const int fixed_count = n - k;       // set to their minimum
+  const int free_count = k;       // solved by elimination
+  const int fixed_count = n - k;  // set to their minimum
   if (fixed_count < 1) return false;
   // The min-max is often attained by several vertices; break ties by the smaller
   // total squeeze so the answer does not depend on the order of the contacts.
@@ -140,15 +140,15 @@ using Scalars = std::array<double, kMaxContacts>;
 // along the load's wrench axis (NOTES.md: "The wrench axis").
 struct BodyGrasp {
   int n{0};
-  Vector3d centroid_O{Vector3d::Zero()};  // O [m]
-  double L2{0.0};                         // sum of |p_i - O|^2 [m^2]
-  double L{0.0};                          // RMS distance of the contacts from O [m]
-  Vector3d F_O{Vector3d::Zero()};         // load force [N]
-  Vector3d M_O{Vector3d::Zero()};         // load moment about O [N m]
-  double fnorm{0.0};                      // |F| [N]
-  double mnorm{0.0};                      // |M about O| [N m]
-  double f{0.0};                          // force along Z_B [N]
-  double c{0.0};                          // moment along Z_B [N m]
+  Vector3d centroid_O{Vector3d::Zero()};              // O [m]
+  double L2{0.0};                                     // sum of |p_i - O|^2 [m^2]
+  double L{0.0};                                      // RMS distance of the contacts from O [m]
+  Vector3d F_O{Vector3d::Zero()};                     // load force [N]
+  Vector3d M_O{Vector3d::Zero()};                     // load moment about O [N m]
+  double fnorm{0.0};                                  // |F| [N]
+  double mnorm{0.0};                                  // |M about O| [N m]
+  double f{0.0};                                      // force along Z_B [N]
+  double c{0.0};                                      // moment along Z_B [N m]
   Eigen::Matrix3d R_OB{Eigen::Matrix3d::Identity()};  // columns X_B, Y_B, Z_B
   double x_s{0.0}, y_s{0.0};  // where the axis meets the X_B-Y_B plane through O [m]
   Vectors q_B{};              // p_i - O, in B [m]
@@ -320,11 +320,11 @@ void axial_forces(const BodyGrasp& g, Vectors* Feq) {
 
 // What eq. 20 asks of each finger along its interaction direction e_i.
 struct InteractionNeeds {
-  Vectors e_B{};   // e_i = q_i / |q_i|, in B
-  Scalars dist{};  // |q_i| [m]
-  Scalars along{};  // Feq_i . e_i [N] (= F_iz cos(eta_i) for Method I)
-  Scalars tang{};  // Feq_i's part across e_i [N]
-  Scalars req{};   // eq. 20's minimum F_iI [N]
+  Vectors e_B{};            // e_i = q_i / |q_i|, in B
+  Scalars dist{};           // |q_i| [m]
+  Scalars along{};          // Feq_i . e_i [N] (= F_iz cos(eta_i) for Method I)
+  Scalars tang{};           // Feq_i's part across e_i [N]
+  Scalars req{};            // eq. 20's minimum F_iI [N]
   bool at_centroid{false};  // some contact at O: e_i undefined
 };
 
@@ -345,8 +345,8 @@ InteractionNeeds interaction_needs(const BodyGrasp& g, const Contact* contacts,
 // The searching interaction variants (section 2.3, and the LP); false when the
 // variant finds nothing, and the centroid rule then applies. *scale is set only by
 // kPaper.
-bool search_interaction(const InteractionNeeds& need, int n, Interaction interaction,
-                        Scalars* F_I, double* scale) {
+bool search_interaction(const InteractionNeeds& need, int n, Interaction interaction, Scalars* F_I,
+                        double* scale) {
   switch (interaction) {
     case Interaction::kPaper: {
       std::array<double, kMaxContacts> v;
@@ -369,8 +369,8 @@ bool search_interaction(const InteractionNeeds& need, int n, Interaction interac
 // F_iI = s d_i always solves eq. 16 because sum (p_i - O) = 0; for n = 2, 3 and
 // non-coplanar n = 4 it spans the solution space (NOTES.md). The searches are
 // needed only where there is more freedom: n > 4, or a coplanar n = 4 grip.
-void interaction_forces(const InteractionNeeds& need, int n, Interaction interaction,
-                        Scalars* F_I, ForceDistribution* d) {
+void interaction_forces(const InteractionNeeds& need, int n, Interaction interaction, Scalars* F_I,
+                        ForceDistribution* d) {
   d->scale = kNaN;
   Interaction used = interaction;
   bool done = need.at_centroid;
@@ -449,8 +449,8 @@ void judge_equilibrium(const BodyGrasp& g, const Contact* contacts, bool at_cent
 
 }  // namespace
 
-void solve_general(const Contact* contacts, int n, const Wrench& load,
-                   const SolveOptions& options, ForceDistribution* out) {
+void solve_general(const Contact* contacts, int n, const Wrench& load, const SolveOptions& options,
+                   ForceDistribution* out) {
   const BodyGrasp g = body_grasp(contacts, n, load, out);
   Vectors Feq;  // equilibrating forces, in B [N]
   planar_forces(g, options.method, &Feq);

@@ -108,10 +108,10 @@ struct Setup {
   double force_scale{0.0};   ///< |f| + |M_O| / L [N]
   Eigen::Vector3d force_O{Eigen::Vector3d::Zero()};   ///< load force [N]
   Eigen::Vector3d moment_O{Eigen::Vector3d::Zero()};  ///< load moment about the centroid [N m]
-  std::vector<Eigen::Vector3d> normal_O;   ///< unit outward normals
+  std::vector<Eigen::Vector3d> normal_O;              ///< unit outward normals
   std::vector<Eigen::Vector3d> tangent1_O;
   std::vector<Eigen::Vector3d> tangent2_O;
-  std::vector<Eigen::Vector3d> r_O;        ///< (p_i - O) / L, dimensionless
+  std::vector<Eigen::Vector3d> r_O;  ///< (p_i - O) / L, dimensionless
   std::vector<double> mu;
 };
 
@@ -274,12 +274,10 @@ OptimalResult solve_optimal_lp(const Contact* contacts, int n, const Wrench& loa
 
 OptimalResult solve_optimal_lp(const std::vector<Contact>& contacts, const Wrench& load,
                                const OptimalOptions& options) {
-  return solve_optimal_lp(contacts.data(), static_cast<int>(contacts.size()), load,
-                          options);
+  return solve_optimal_lp(contacts.data(), static_cast<int>(contacts.size()), load, options);
 }
 
-bool min_max_interaction_lp(const Eigen::Vector3d* e, const double* lower, int n,
-                            double* F_I) {
+bool min_max_interaction_lp(const Eigen::Vector3d* e, const double* lower, int n, double* F_I) {
   if (n < 1 || e == nullptr || lower == nullptr || F_I == nullptr) return false;
   double scale = 0.0;
   for (int i = 0; i < n; ++i) {

@@ -22,7 +22,7 @@ inline double friction_ratio(double tangential, double normal) {
 // Solves any valid problem (every Method, Interaction and degenerate case) and
 // fills every field of *out; the fast path's fallback. Same contract as
 // solve_force_distribution.
-void solve_general(const Contact* contacts, int n, const Wrench& load,
-                   const SolveOptions& options, ForceDistribution* out);
+void solve_general(const Contact* contacts, int n, const Wrench& load, const SolveOptions& options,
+                   ForceDistribution* out);
 
 }  // namespace grasp::detail

@@ -19,16 +19,16 @@
 
 #include <Eigen/Geometry>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_halfedge_graph_segment_primitive.h>
-#include <CGAL/Polygon_mesh_slicer.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_slicer.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include "grasp/common/geometry.hpp"
 
@@ -94,8 +94,7 @@ struct DisjointSets {
   void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
 };
 
-SoupStats soup_stats(const std::vector<std::array<std::size_t, 3>>& polys,
-                     std::size_t num_points) {
+SoupStats soup_stats(const std::vector<std::array<std::size_t, 3>>& polys, std::size_t num_points) {
   struct E {
     std::uint32_t lo, hi, tri;
     std::uint8_t k;  // polys[tri][k] -> polys[tri][k + 1] is this edge
@@ -110,9 +109,8 @@ SoupStats soup_stats(const std::vector<std::array<std::size_t, 3>>& polys,
       const auto t = static_cast<std::uint32_t>(f);
       edges.push_back(a < b ? E{a, b, t, k, true} : E{b, a, t, k, false});
     }
-  std::sort(edges.begin(), edges.end(), [](const E& x, const E& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
-  });
+  std::sort(edges.begin(), edges.end(),
+            [](const E& x, const E& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
 
   // Corners (3 f + k) around one vertex are joined across every edge with exactly
   // two triangles; a vertex whose corners end in more than one set is a pinch.
@@ -234,8 +232,7 @@ bool write_back_orientation(const Soup& soup, const std::vector<char>& reversed,
                             TriangleMesh* mesh) {
   bool flipped = false;
   for (std::size_t f = 0; f < soup.polys.size(); ++f) {
-    const bool flip_component =
-        signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] < 0.0;
+    const bool flip_component = signed_volume[fcc[FIndex(static_cast<Mesh::size_type>(f))]] < 0.0;
     if ((reversed[f] != 0) == flip_component) continue;
     auto& tri = mesh->triangles[soup.triangle[f]];
     std::swap(tri[1], tri[2]);
@@ -318,8 +315,8 @@ MassProperties mass_properties(const TriangleMesh& mesh) {
     moment += det * (a + b + c);
   }
   mp.volume = six_volume / 6.0;
-  mp.center_of_mass_O = six_volume != 0.0 ? Eigen::Vector3d(ref + moment / (4.0 * six_volume))
-                                          : ref;
+  mp.center_of_mass_O =
+      six_volume != 0.0 ? Eigen::Vector3d(ref + moment / (4.0 * six_volume)) : ref;
   return mp;
 }
 
@@ -332,9 +329,9 @@ struct Surface::Impl {
   std::vector<double> cumulative_area;   // per triangle
   std::size_t last_positive{0};          // last triangle with positive area
   Mesh sm;
-  std::vector<int> face_triangle;  // sm face index -> triangle index
+  std::vector<int> face_triangle;                   // sm face index -> triangle index
   std::vector<std::array<int, 3>> solid_triangles;  // the non-degenerate ones, for contains()
-  Eigen::AlignedBox3d solid_box;                   // of their vertices
+  Eigen::AlignedBox3d solid_box;                    // of their vertices
   FaceTree face_tree;
   EdgeTree edge_tree;
   std::unique_ptr<Slicer> slicer;

@@ -24,10 +24,11 @@ TEST(ParallelFor, CallsEveryIndexExactlyOnceAtAnyThreadCount) {
 TEST(ParallelFor, UsesNoMoreThreadsThanIndices) {
   std::mutex m;
   std::set<std::thread::id> ids;
-  EXPECT_EQ(parallel_for(2, 8, [&](std::size_t) {
-              std::lock_guard<std::mutex> lock(m);
-              ids.insert(std::this_thread::get_id());
-            }),
+  EXPECT_EQ(parallel_for(2, 8,
+                         [&](std::size_t) {
+                           std::lock_guard<std::mutex> lock(m);
+                           ids.insert(std::this_thread::get_id());
+                         }),
             2);
   EXPECT_LE(ids.size(), 2u);
   EXPECT_EQ(parallel_for(0, 4, [](std::size_t) { FAIL() << "called for an empty range"; }), 0);

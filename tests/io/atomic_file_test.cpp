@@ -19,7 +19,8 @@ class AtomicFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("grasp_atomic_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("grasp_atomic_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -52,9 +53,9 @@ TEST_F(AtomicFile, FailureLeavesTheOldFileAndNoTemporary) {
 TEST_F(AtomicFile, NewFilesGetTheUmaskPermissionsAndTheUmaskIsUntouched) {
   const mode_t before = ::umask(022);
   write_file_atomically((dir_ / "a").string(), "a");
-  EXPECT_EQ(fs::status(dir_ / "a").permissions(),
-            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
-                fs::perms::others_read);
+  EXPECT_EQ(fs::status(dir_ / "a").permissions(), fs::perms::owner_read | fs::perms::owner_write |
+                                                      fs::perms::group_read |
+                                                      fs::perms::others_read);
   ::umask(077);
   write_file_atomically((dir_ / "b").string(), "b");
   EXPECT_EQ(fs::status(dir_ / "b").permissions(), fs::perms::owner_read | fs::perms::owner_write);

@@ -36,31 +36,42 @@ TEST(JsonIo, RejectsEachBadInputNamingTheField) {
   expect_invalid("{", "not valid JSON");
   expect_invalid("[]", "must be a JSON object");
   expect_invalid(R"({"load": {"force": [0,0,1]}, "mu": 1})", "contacts: missing");
-  expect_invalid(R"({"contacts": {}, "load": {"force": [0,0,1]}, "mu": 1})", "contacts: must be an array");
+  expect_invalid(R"({"contacts": {}, "load": {"force": [0,0,1]}, "mu": 1})",
+                 "contacts: must be an array");
   expect_invalid(R"({"contacts": [{"position": [1,0,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
                  "at least 2");
   expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "mu": 1})",
                  "load: missing");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {}, "mu": 1})",
-                 "load.force: missing");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
-                 "contacts[1].position: must be an array of 3");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,"x",0]}], "load": {"force": [0,0,1]}, "mu": 1})",
-                 "contacts[1].position[1]: must be a number");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}})",
-                 "contacts[0].mu: missing");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0], "mu": 0}], "load": {"force": [0,0,1]}, "mu": 1})",
-                 "contacts[1].mu: must be > 0");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}, "mu": -1})",
-                 "mu: must be > 0");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0], "normal": [0,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
-                 "contacts[0].normal: has zero length");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [1,0,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
-                 "contacts[1].position: coincides");
-  expect_invalid(R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1e999]}, "mu": 1})",
-                 "number overflow parsing '1e999'");
-  expect_invalid(R"({"contacts": [{"normal": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
-                 "contacts[0].position: missing");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {}, "mu": 1})",
+      "load.force: missing");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
+      "contacts[1].position: must be an array of 3");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [2,"x",0]}], "load": {"force": [0,0,1]}, "mu": 1})",
+      "contacts[1].position[1]: must be a number");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}})",
+      "contacts[0].mu: missing");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0], "mu": 0}], "load": {"force": [0,0,1]}, "mu": 1})",
+      "contacts[1].mu: must be > 0");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}, "mu": -1})",
+      "mu: must be > 0");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0], "normal": [0,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
+      "contacts[0].normal: has zero length");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [1,0,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
+      "contacts[1].position: coincides");
+  expect_invalid(
+      R"({"contacts": [{"position": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1e999]}, "mu": 1})",
+      "number overflow parsing '1e999'");
+  expect_invalid(
+      R"({"contacts": [{"normal": [1,0,0]}, {"position": [2,0,0]}], "load": {"force": [0,0,1]}, "mu": 1})",
+      "contacts[0].position: missing");
 }
 
 TEST(JsonIo, NonFiniteNumbersBecomeNull) {

@@ -15,12 +15,12 @@
 #include <thread>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
+#include <unistd.h>
 #include "grasp/common/math.hpp"
 #include "support/scratch_dir.hpp"
-#include <unistd.h>
 
 #include "grasp/mesh/mesh.hpp"
 

@@ -17,9 +17,9 @@ namespace grasp {
 namespace {
 
 using mesh_detail::check_3mf;
-using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
+using testing::read_file;
 using testing::Refuses;
 using testing::ScratchDir;
 

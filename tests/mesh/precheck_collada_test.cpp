@@ -16,9 +16,9 @@ namespace {
 using mesh_detail::check_collada;
 using mesh_detail::ColladaUnit;
 using mesh_detail::read_collada_unit;
-using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
+using testing::read_file;
 using testing::Refuses;
 using testing::ScratchDir;
 

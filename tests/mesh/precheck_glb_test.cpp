@@ -12,9 +12,9 @@ namespace grasp {
 namespace {
 
 using mesh_detail::check_glb;
-using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
+using testing::read_file;
 using testing::Refuses;
 using testing::ScratchDir;
 

@@ -13,9 +13,9 @@ namespace grasp {
 namespace {
 
 using mesh_detail::check_stl;
-using testing::read_file;
 using testing::mesh_file;
 using testing::mesh_fixture;
+using testing::read_file;
 using testing::Refuses;
 using testing::ScratchDir;
 

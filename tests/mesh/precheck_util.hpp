@@ -22,7 +22,6 @@ inline std::string mesh_fixture(const std::string& name) {
   return std::string(GRASP_SOURCE_DIR) + "/tests/data/mesh/" + name;
 }
 
-
 /// `f()` throws std::invalid_argument whose message starts with "<path>: " and
 /// contains `piece`.
 template <typename F>

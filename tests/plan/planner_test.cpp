@@ -46,9 +46,12 @@ PlanOptions options(int fingers, int candidates, int threads) {
 TEST(Planner, SameSeedSameGraspsAtAnyThreadCount) {
   World w(testing::make_prism(48, 0.03, 0.1), hand_preset("three-finger"));
   const Wrench load = weight_at(0.3, Vector3d::Zero());
-  const PlanResult one = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 1));
-  const PlanResult two = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 2));
-  const PlanResult again = plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 2));
+  const PlanResult one =
+      plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 1));
+  const PlanResult two =
+      plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 2));
+  const PlanResult again =
+      plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 2));
   ASSERT_FALSE(one.grasps.empty());
   ASSERT_EQ(one.grasps.size(), two.grasps.size());
   ASSERT_EQ(one.stats.rejected, two.stats.rejected);
@@ -78,7 +81,8 @@ TEST(Planner, ContactsLieOnTheSurfaceAndFingersClearTheObject) {
       const Vector3d tip = f.p_OC + (radius + w.hand.clearance) * f.normal_O;
       for (int k = 0; k <= 20; ++k) {
         const Vector3d q = tip + (w.hand.finger_length * k / 20.0) * f.approach_O;
-        EXPECT_GE(std::sqrt(w.surface->squared_distance(q)), radius - 1e-6) << "grasp " << g.candidate;
+        EXPECT_GE(std::sqrt(w.surface->squared_distance(q)), radius - 1e-6)
+            << "grasp " << g.candidate;
         EXPECT_FALSE(w.surface->contains(q));
       }
     }
@@ -109,8 +113,8 @@ TEST(Planner, SymmetricStrategyBeatsTheRandomBaseline) {
 TEST(Planner, TwoFingersUseLinesThatCarryTheLoad) {
   World w(testing::make_prism(48, 0.025, 0.08), hand_preset("parallel-jaw"));
   PlanOptions o = options(2, 300, 2);
-  const PlanResult r = plan_grasps(*w.surface, *w.reach, weight_at(0.2, Vector3d::Zero()),
-                                   Vector3d::Zero(), o);
+  const PlanResult r =
+      plan_grasps(*w.surface, *w.reach, weight_at(0.2, Vector3d::Zero()), Vector3d::Zero(), o);
   ASSERT_FALSE(r.grasps.empty());
   EXPECT_GT(r.stats.sampler.made[static_cast<int>(Strategy::kAntipodal)], 0);
   EXPECT_NE(r.grasps[0].strategy, Strategy::kRandom);
@@ -178,8 +182,9 @@ TEST(Planner, SplitCollisionTreesDecideLikeOneThreadBuilds) {
       f[i].normal_O = Vector3d(std::cos(a), std::sin(a), 0);
       f[i].p_OC = Vector3d(0.03 * std::cos(a), 0.03 * std::sin(a), z);
       // Half the fingers lean back into the object.
-      f[i].approach_O = uniform01(rng) < 0.5 ? f[i].normal_O
-                                             : Vector3d(-0.5 * f[i].normal_O + Vector3d(0, 0, 0.5)).normalized();
+      f[i].approach_O = uniform01(rng) < 0.5
+                            ? f[i].normal_O
+                            : Vector3d(-0.5 * f[i].normal_O + Vector3d(0, 0, 0.5)).normalized();
     }
     const Rejection a = two.check(f.data(), 3, Vector3d::UnitZ());
     ASSERT_EQ(a, one.check(f.data(), 3, Vector3d::UnitZ())) << "trial " << t;

@@ -106,7 +106,8 @@ TEST(HandJson, WritesWhatItReads) {
 
 TEST(HandJson, MissingFieldsKeepDefaultsAndUnknownKeysAreIgnored) {
   const HandModel d;
-  const HandModel h = parse_hand_json(R"({"finger_radius": 0.01, "colour": "red", "x": {}})", "h.json");
+  const HandModel h =
+      parse_hand_json(R"({"finger_radius": 0.01, "colour": "red", "x": {}})", "h.json");
   EXPECT_EQ(h.finger_radius, 0.01);
   HandModel want = d;
   want.finger_radius = 0.01;
@@ -149,8 +150,8 @@ TEST(HandJson, InvalidFieldsAreNamed) {
 
 TEST(HandJson, LoadHandTakesPresetNamesAndFilePaths) {
   expect_same_hand(load_hand("parallel-jaw"), hand_preset("parallel-jaw"), "by name");
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("hand_test_" + std::to_string(::getpid()) + ".json");
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("hand_test_" + std::to_string(::getpid()) + ".json");
   {
     std::ofstream out(file);
     out << R"({"name": "mine", "min_fingers": 3, "max_fingers": 3, "aperture": 0.1})";
@@ -167,7 +168,8 @@ TEST(HandJson, LoadHandTakesPresetNamesAndFilePaths) {
     load_hand(file.string());
     ADD_FAILURE() << "accepted a negative aperture";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(file.string() + ": aperture:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": aperture:"), std::string::npos)
+        << e.what();
   }
   std::filesystem::remove(file);
   try {

@@ -11,8 +11,8 @@
 #include <thread>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "grasp/common/math.hpp"
 #include "support/test_meshes.hpp"
@@ -355,8 +355,8 @@ TEST_F(ReachabilityBox, FingerOnASideFacePointingUpAlongItIsClear) {
 
 TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
   TriangleMesh m;
-  m.vertices = {{0, -0.1, 0},   {0.1, -0.1, 0}, {0.1, 0.1, 0},
-                {0, 0.1, 0},    {0, -0.1, 0.1}, {0, 0.1, 0.1}};
+  m.vertices = {{0, -0.1, 0}, {0.1, -0.1, 0}, {0.1, 0.1, 0},
+                {0, 0.1, 0},  {0, -0.1, 0.1}, {0, 0.1, 0.1}};
   m.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 5}, {0, 5, 4}};
   const Reachability r(m, test_hand(false));
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
@@ -364,7 +364,7 @@ TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
   EXPECT_EQ(S(check(r, f)), "finger_hits_object");  // capsule reaches x = -0.003
   f[0].p_OC.x() = 0.0095;                           // capsule reaches x = 0.0015
   EXPECT_EQ(S(check(r, f)), "none");
-  EXPECT_NEAR(clearance(r, f), 0.0005, 1e-6);       // the floor, not the wall (1.5 mm)
+  EXPECT_NEAR(clearance(r, f), 0.0005, 1e-6);  // the floor, not the wall (1.5 mm)
   // The same finger leaning towards the wall at 45 deg reaches it.
   f[0].approach_O = Eigen::Vector3d(-1, 0, 1).normalized();
   EXPECT_EQ(S(check(r, f)), "finger_hits_object");

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "grasp/common/math.hpp"
 #include "grasp/surface/surface.hpp"

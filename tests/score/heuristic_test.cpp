@@ -18,7 +18,8 @@ std::vector<Contact> ring(int n, double r, double normal_tilt_deg, const Vector3
     Contact c;
     c.p_OC = shift + r * Vector3d(std::cos(t), std::sin(t), 0);
     const double tilt = normal_tilt_deg * kPi / 180;
-    c.normal_O = Vector3d(std::cos(t) * std::cos(tilt), std::sin(t) * std::cos(tilt), std::sin(tilt));
+    c.normal_O =
+        Vector3d(std::cos(t) * std::cos(tilt), std::sin(t) * std::cos(tilt), std::sin(tilt));
     c.mu = 0.5;
     cs.push_back(c);
   }

@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "grasp/common/frames.hpp"
 #include "grasp/common/math.hpp"
@@ -64,7 +64,8 @@ TEST(GraspQuality, TwoPointContactsCannotResistTheirOwnAxisButSoftOnesCan) {
 
 TEST(GraspQuality, FingersOnOneFaceAreNotForceClosure) {
   const Vector3d up(0, 0, 1);
-  const std::vector<Contact> cs = {contact({0.01, 0, 0.02}, up, 1.0), contact({-0.01, 0.01, 0.02}, up, 1.0),
+  const std::vector<Contact> cs = {contact({0.01, 0, 0.02}, up, 1.0),
+                                   contact({-0.01, 0.01, 0.02}, up, 1.0),
                                    contact({0, -0.01, 0.02}, up, 1.0)};
   EXPECT_FALSE(grasp_quality(cs.data(), 3, Vector3d::Zero(), options()).force_closure);
 }
@@ -82,7 +83,8 @@ TEST(GraspQuality, EpsilonGrowsWithFrictionAndIgnoresRigidMotion) {
   std::vector<Contact> shifted = high;
   for (Contact& c : shifted) c.p_OC += t;
   EXPECT_NEAR(grasp_quality(shifted.data(), 3, t, options()).epsilon, e_high, 1e-9 * e_high);
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   std::vector<Contact> turned = high;
   for (Contact& c : turned) {
     c.p_OC = R * c.p_OC;
@@ -130,7 +132,8 @@ TEST(GraspQuality, RefusesContactsWithoutNormals) {
   std::vector<Contact> cs = hex_nut(0.5);
   cs[1].normal_O = Vector3d::Constant(kNaN);
   EXPECT_THROW(grasp_quality(cs.data(), 3, Vector3d::Zero(), options()), std::invalid_argument);
-  EXPECT_THROW(grasp_quality(cs.data(), 3, Vector3d::Zero(), QualityOptions{}), std::invalid_argument);
+  EXPECT_THROW(grasp_quality(cs.data(), 3, Vector3d::Zero(), QualityOptions{}),
+               std::invalid_argument);
 }
 
 }  // namespace

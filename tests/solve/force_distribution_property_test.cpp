@@ -3,8 +3,8 @@
 #include <numeric>
 #include <random>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "grasp/solve/force_distribution.hpp"
 #include "grasp/solve/optimal.hpp"
@@ -221,8 +221,7 @@ TEST(ForceDistributionProperty, InvariantUnderRigidMotionAndReordering) {
         ASSERT_TRUE(
             testing::CompareVectors(ds.contacts[i].force_O, d.contacts[perm[i]].force_O, tol))
             << "reordering, trial " << t << " contact " << i;
-        ASSERT_TRUE(
-            same(ds.contacts[i].tan_phi_predicted, d.contacts[perm[i]].tan_phi_predicted));
+        ASSERT_TRUE(same(ds.contacts[i].tan_phi_predicted, d.contacts[perm[i]].tan_phi_predicted));
       }
     }
   }

@@ -48,17 +48,14 @@ TEST(ForceDistribution, HexNutExactHexagonGivesThePapersForces) {
                              Vector3d(planar * 0.5, planar * std::sqrt(3.0) / 2, fz), 1e-12));
   EXPECT_TRUE(CompareVectors(d.contacts[1].equilibrating_force_O,
                              Vector3d(planar * 0.5, -planar * std::sqrt(3.0) / 2, fz), 1e-12));
-  EXPECT_TRUE(
-      CompareVectors(d.contacts[2].equilibrating_force_O, Vector3d(-planar, 0, fz), 1e-12));
+  EXPECT_TRUE(CompareVectors(d.contacts[2].equilibrating_force_O, Vector3d(-planar, 0, fz), 1e-12));
   // The paper's printed values (NOTES.md: 6.66 and 27.48 are truncations).
-  EXPECT_TRUE(CompareVectors(d.contacts[0].equilibrating_force_O, Vector3d(6.667, 11.547, 3.333),
-                             1e-3));
+  EXPECT_TRUE(
+      CompareVectors(d.contacts[0].equilibrating_force_O, Vector3d(6.667, 11.547, 3.333), 1e-3));
   EXPECT_TRUE(
       CompareVectors(d.contacts[0].interaction_force_O, Vector3d(-47.61, 27.49, 0.0), 5e-3));
-  EXPECT_TRUE(
-      CompareVectors(d.contacts[1].interaction_force_O, Vector3d(47.61, 27.49, 0.0), 5e-3));
-  EXPECT_TRUE(
-      CompareVectors(d.contacts[2].interaction_force_O, Vector3d(0.0, -54.97, 0.0), 5e-3));
+  EXPECT_TRUE(CompareVectors(d.contacts[1].interaction_force_O, Vector3d(47.61, 27.49, 0.0), 5e-3));
+  EXPECT_TRUE(CompareVectors(d.contacts[2].interaction_force_O, Vector3d(0.0, -54.97, 0.0), 5e-3));
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(d.contacts[i].interaction_magnitude, FI, 1e-9);
     EXPECT_NEAR(d.contacts[i].interaction_magnitude, 54.975, 1e-3);
@@ -80,16 +77,14 @@ TEST(ForceDistribution, HexNutPrintedCoordinatesMatchThePrintedTable) {
       make_contact(Vector3d(0.0, 0.025, 0.0), Vector3d(0, 1, 0), 0.25)};
   const ForceDistribution d = solve_force_distribution(cs, hex_nut_load());
   ASSERT_TRUE(d.feasible) << d;
-  EXPECT_TRUE(CompareVectors(d.contacts[0].equilibrating_force_O, Vector3d(6.66, 11.55, 3.33),
-                             0.05));
-  EXPECT_TRUE(CompareVectors(d.contacts[1].equilibrating_force_O, Vector3d(6.66, -11.55, 3.33),
-                             0.05));
-  EXPECT_TRUE(CompareVectors(d.contacts[2].equilibrating_force_O, Vector3d(-13.33, 0.0, 3.33),
-                             0.05));
   EXPECT_TRUE(
-      CompareVectors(d.contacts[0].interaction_force_O, Vector3d(-47.61, 27.48, 0.0), 0.2));
+      CompareVectors(d.contacts[0].equilibrating_force_O, Vector3d(6.66, 11.55, 3.33), 0.05));
   EXPECT_TRUE(
-      CompareVectors(d.contacts[2].interaction_force_O, Vector3d(0.0, -54.98, 0.0), 0.2));
+      CompareVectors(d.contacts[1].equilibrating_force_O, Vector3d(6.66, -11.55, 3.33), 0.05));
+  EXPECT_TRUE(
+      CompareVectors(d.contacts[2].equilibrating_force_O, Vector3d(-13.33, 0.0, 3.33), 0.05));
+  EXPECT_TRUE(CompareVectors(d.contacts[0].interaction_force_O, Vector3d(-47.61, 27.48, 0.0), 0.2));
+  EXPECT_TRUE(CompareVectors(d.contacts[2].interaction_force_O, Vector3d(0.0, -54.98, 0.0), 0.2));
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(d.contacts[i].tan_phi_predicted, 0.25, 1e-3);
 }
 
@@ -165,8 +160,8 @@ TEST(ForceDistribution, ContactAtTheCentroidIsInfeasible) {
                              make_contact(Vector3d(-0.5, 0.866, 0), Vector3d(0, 1, 0), 0.5),
                              make_contact(Vector3d(-0.5, -0.866, 0), Vector3d(0, -1, 0), 0.5),
                              make_contact(Vector3d(0, 0, 0), Vector3d(0, 0, 1), 0.5)};
-  const ForceDistribution d =
-      solve_force_distribution(cs, make_load(Vector3d(0, 0, 1), Vector3d::Zero(), Vector3d::Zero()));
+  const ForceDistribution d = solve_force_distribution(
+      cs, make_load(Vector3d(0, 0, 1), Vector3d::Zero(), Vector3d::Zero()));
   EXPECT_FALSE(d.feasible);
   EXPECT_EQ(d.reason, Infeasibility::kContactAtCentroid);
 }

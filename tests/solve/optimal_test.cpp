@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "grasp/common/math.hpp"
 #include "support/test_problems.hpp"
@@ -45,8 +45,7 @@ double relative_residual(const std::vector<Contact>& contacts, const Wrench& loa
     moment += (contacts[i].p_OC - centroid).cross(force_O[i]);
   }
   const Eigen::Vector3d M = load.moment_about(centroid);
-  const double numerator =
-      (force - load.force_O).norm() + (moment - M).norm() / length;
+  const double numerator = (force - load.force_O).norm() + (moment - M).norm() / length;
   const double denominator = load.force_O.norm() + M.norm() / length;
   return denominator > 0.0 ? numerator / denominator : numerator;
 }
@@ -157,8 +156,7 @@ TEST(OptimalLp, UnitLengthOfNormalsDoesNotMatter) {
   for (size_t i = 0; i < contacts.size(); ++i) contacts[i].normal_O *= 3.0 + i;
   const OptimalResult scaled = solve_optimal_lp(contacts, load);
   EXPECT_NEAR(scaled.inscribed.max_normal_force, unit.inscribed.max_normal_force, 1e-9);
-  EXPECT_NEAR(scaled.circumscribed.max_normal_force, unit.circumscribed.max_normal_force,
-              1e-9);
+  EXPECT_NEAR(scaled.circumscribed.max_normal_force, unit.circumscribed.max_normal_force, 1e-9);
 }
 
 TEST(OptimalLp, MillimetreAndMetreProblemsAgree) {
@@ -178,8 +176,7 @@ TEST(OptimalLp, MillimetreAndMetreProblemsAgree) {
   expect_valid(millimetres, load_mm, rmm.inscribed, true);
   const double t = rm.inscribed.max_normal_force;
   EXPECT_NEAR(rmm.inscribed.max_normal_force, t, 1e-8 * t);
-  EXPECT_NEAR(rmm.circumscribed.max_normal_force, rm.circumscribed.max_normal_force,
-              1e-8 * t);
+  EXPECT_NEAR(rmm.circumscribed.max_normal_force, rm.circumscribed.max_normal_force, 1e-8 * t);
 }
 
 TEST(OptimalLp, RandomGraspsBracketAndBalance) {
@@ -210,8 +207,7 @@ TEST(OptimalLp, RandomGraspsBracketAndBalance) {
     if (!r.inscribed.feasible) continue;
     ++feasible;
     expect_valid(contacts, load, r.inscribed, true);
-    EXPECT_GE(r.inscribed.max_normal_force,
-              r.circumscribed.max_normal_force * (1.0 - 1e-9));
+    EXPECT_GE(r.inscribed.max_normal_force, r.circumscribed.max_normal_force * (1.0 - 1e-9));
   }
   EXPECT_GT(feasible, 10);
 }

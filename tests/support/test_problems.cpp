@@ -169,8 +169,8 @@ Wrench hex_nut_load() {
 
 std::vector<Contact> sphere_contacts() {
   std::vector<Contact> cs;
-  for (const Vector3d& p : {Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1),
-                            Vector3d(-.5774, -.5774, -.5774)})
+  for (const Vector3d& p :
+       {Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1), Vector3d(-.5774, -.5774, -.5774)})
     cs.push_back(radial_contact(p, 0.25));
   return cs;
 }

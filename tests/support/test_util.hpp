@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 namespace grasp::testing {
 

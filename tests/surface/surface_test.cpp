@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "grasp/common/math.hpp"
 #include "support/test_meshes.hpp"
@@ -276,8 +276,7 @@ TEST(SurfaceSample, BoxFacesAreHitInProportionToArea) {
     const double expected = n * share[f];
     const double sigma = std::sqrt(n * share[f] * (1 - share[f]));
     EXPECT_LT(std::abs(count[f] - expected), 3 * sigma) << "face " << f;
-    std::printf("    face %d: %5d samples, expected %.1f +- %.1f\n", f, count[f], expected,
-                sigma);
+    std::printf("    face %d: %5d samples, expected %.1f +- %.1f\n", f, count[f], expected, sigma);
   }
 }
 
@@ -444,8 +443,10 @@ TEST(SurfaceContains, BoxAndSphere) {
 
 // contains() is the winding-number test: a shell counts once per turn around p.
 TEST(SurfaceContains, NestedShellsCountByWindingNumber) {
-  const TriangleMesh outer = make_box(Eigen::Vector3d::Constant(-0.03), Eigen::Vector3d::Constant(0.03));
-  const TriangleMesh inner = make_box(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.01));
+  const TriangleMesh outer =
+      make_box(Eigen::Vector3d::Constant(-0.03), Eigen::Vector3d::Constant(0.03));
+  const TriangleMesh inner =
+      make_box(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.01));
   TriangleMesh hollow = outer;
   const int offset = static_cast<int>(hollow.vertices.size());
   hollow.vertices.insert(hollow.vertices.end(), inner.vertices.begin(), inner.vertices.end());

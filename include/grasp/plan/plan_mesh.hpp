@@ -20,15 +20,15 @@ namespace grasp {
 /// What to plan, and how. Every field has the CLI's default.
 struct PlanRequest {
   std::string mesh_path;
-  std::string units{"m"};                 ///< m, cm, mm or in (ignored when scale is set)
-  std::optional<double> scale;            ///< metres per file unit
+  std::string units{"m"};       ///< m, cm, mm or in (ignored when scale is set)
+  std::optional<double> scale;  ///< metres per file unit
   std::size_t max_triangles{5'000'000};
-  std::optional<double> mass;             ///< [kg]; else density * volume
-  double density{1000.0};                 ///< [kg/m^3] (water)
+  std::optional<double> mass;                  ///< [kg]; else density * volume
+  double density{1000.0};                      ///< [kg/m^3] (water)
   Eigen::Vector3d gravity_O{0.0, 0.0, -9.81};  ///< [m/s^2], mesh frame
-  std::optional<Eigen::Vector3d> com_O;   ///< [m]; required for an open mesh
-  std::optional<Wrench> load;             ///< replaces the weight when set
-  std::string load_source;                ///< file the load came from, for the output
+  std::optional<Eigen::Vector3d> com_O;        ///< [m]; required for an open mesh
+  std::optional<Wrench> load;                  ///< replaces the weight when set
+  std::string load_source;                     ///< file the load came from, for the output
   /// The hand; unset: the "parallel-jaw" preset for 2 fingers, else "three-finger".
   /// (io/hand_json.hpp's load_hand reads a preset name or a hand file.)
   std::optional<HandModel> hand;
@@ -37,29 +37,29 @@ struct PlanRequest {
 
 /// The mesh as loaded and checked, in the object frame O.
 struct MeshInfo {
-  std::string file;            ///< as given
-  std::string sha256;          ///< of the file's bytes, lowercase hex
-  std::string format;          ///< assimp's format id, e.g. "obj"
+  std::string file;    ///< as given
+  std::string sha256;  ///< of the file's bytes, lowercase hex
+  std::string format;  ///< assimp's format id, e.g. "obj"
   std::size_t triangles{0};
   std::size_t vertices{0};
-  std::string units;           ///< "m", "cm", "mm", "in", or "scale" when a scale was given
-  double scale{kNaN};          ///< metres per file unit
+  std::string units;   ///< "m", "cm", "mm", "in", or "scale" when a scale was given
+  double scale{kNaN};  ///< metres per file unit
   Eigen::Vector3d bbox_min_O{kNaN, kNaN, kNaN};  ///< [m]
   Eigen::Vector3d bbox_max_O{kNaN, kNaN, kNaN};  ///< [m]
-  bool watertight{false};      ///< closed and manifold
-  bool reoriented{false};      ///< the triangles were turned to face outward
+  bool watertight{false};                        ///< closed and manifold
+  bool reoriented{false};                        ///< the triangles were turned to face outward
   int components{0};
-  double volume{kNaN};         ///< [m^3]; NaN for an open mesh
+  double volume{kNaN};                                 ///< [m^3]; NaN for an open mesh
   Eigen::Vector3d center_of_mass_O{kNaN, kNaN, kNaN};  ///< [m]; given by --com for an open mesh
   std::size_t degenerate_dropped{0};
 };
 
 /// The load the fingers apply together, and where it came from.
 struct PlanLoad {
-  Wrench wrench;               ///< on the object, in O
-  bool from_file{false};       ///< a --load file rather than the weight
-  std::string file;            ///< that file, when from_file
-  double mass{kNaN};           ///< [kg]; NaN for a --load
+  Wrench wrench;                                ///< on the object, in O
+  bool from_file{false};                        ///< a --load file rather than the weight
+  std::string file;                             ///< that file, when from_file
+  double mass{kNaN};                            ///< [kg]; NaN for a --load
   Eigen::Vector3d gravity_O{kNaN, kNaN, kNaN};  ///< [m/s^2]; NaN for a --load
 };
 
@@ -76,8 +76,8 @@ struct MeshPlan {
   MeshInfo mesh;
   PlanLoad load;
   HandModel hand;
-  PlanOptions settings;        ///< as used (fingers, seed, mu, weights...)
-  PlanResult result;           ///< grasps best first, and the statistics
+  PlanOptions settings;  ///< as used (fingers, seed, mu, weights...)
+  PlanResult result;     ///< grasps best first, and the statistics
   PlanTimings seconds;
   /// Plain sentences prefixed with the mesh path: an open mesh, assimp's messages.
   std::vector<std::string> warnings;

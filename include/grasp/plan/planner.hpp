@@ -9,10 +9,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "grasp/solve/force_distribution.hpp"
 #include "grasp/reach/hand.hpp"
-#include "grasp/score/heuristic.hpp"
 #include "grasp/sample/sampler.hpp"
+#include "grasp/score/heuristic.hpp"
+#include "grasp/solve/force_distribution.hpp"
 #include "grasp/surface/surface.hpp"
 
 namespace grasp {
@@ -25,8 +25,8 @@ struct PlanOptions {
   /// friction coefficient), while slipping is judged against the true mu: a margin
   /// for normals that are not quite concurrent. 1 reproduces the paper exactly.
   double safety_factor{1.25};
-  int top{10};      ///< how many grasps to keep
-  int threads{0};   ///< 0: all hardware threads
+  int top{10};     ///< how many grasps to keep
+  int threads{0};  ///< 0: all hardware threads
 };
 
 /// The hand frame H of a grasp: origin at the contact centroid. For n >= 3, z_H is
@@ -36,8 +36,8 @@ struct PlanOptions {
 /// centroid at the centre of mass: against gravity, i.e. along the load force);
 /// the palm sits along +z_H.
 struct HandPose {
-  Eigen::Vector3d p_OH{kNaN, kNaN, kNaN};               ///< [m]
-  Eigen::Matrix3d R_OH{Eigen::Matrix3d::Constant(kNaN)};  ///< columns x_H, y_H, z_H
+  Eigen::Vector3d p_OH{kNaN, kNaN, kNaN};                   ///< [m]
+  Eigen::Matrix3d R_OH{Eigen::Matrix3d::Constant(kNaN)};    ///< columns x_H, y_H, z_H
   Eigen::Quaterniond q_OH{Eigen::Quaterniond::Identity()};  ///< w >= 0
 };
 
@@ -55,9 +55,9 @@ struct PlannedGrasp {
 struct PlanStats {
   int candidates{0};
   std::array<int, kRejectionCount> rejected{};  ///< by Rejection (index 0 unused)
-  int infeasible{0};     ///< the solver found no force distribution
-  int solved{0};         ///< reachable and solved
-  int holding{0};        ///< solved and no finger slips or pulls
+  int infeasible{0};                            ///< the solver found no force distribution
+  int solved{0};                                ///< reachable and solved
+  int holding{0};                               ///< solved and no finger slips or pulls
   SamplerStats sampler;
   double seconds_sampling{0};
   double seconds_reachability{0};  ///< summed over threads

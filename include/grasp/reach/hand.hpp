@@ -30,18 +30,18 @@ namespace grasp {
 /// the file comment for the geometry). Hand files use these member names.
 struct HandModel {
   std::string name{"custom"};
-  int min_fingers{2};            ///< 2..5
-  int max_fingers{5};            ///< min_fingers..5
-  double finger_radius{0.008};   ///< capsule radius [m], > 0
-  double finger_length{0.08};    ///< [m], tip-sphere centre to the finger's base-sphere centre, > 0
-  double aperture{0.15};         ///< largest allowed distance between two contacts [m], > 0
+  int min_fingers{2};           ///< 2..5
+  int max_fingers{5};           ///< min_fingers..5
+  double finger_radius{0.008};  ///< capsule radius [m], > 0
+  double finger_length{0.08};   ///< [m], tip-sphere centre to the finger's base-sphere centre, > 0
+  double aperture{0.15};        ///< largest allowed distance between two contacts [m], > 0
   /// Offset of the tip sphere off its contact along the normal [m], in
   /// (0, finger_radius]: a tolerance so that the tip touching its own contact is not
   /// reported as a collision. Anything else within `clearance` of the tip is missed.
   double clearance{0.0005};
   bool has_palm{false};
-  double palm_radius{0.04};      ///< [m], > 0
-  double palm_thickness{0.01};   ///< [m], > 0
+  double palm_radius{0.04};     ///< [m], > 0
+  double palm_thickness{0.01};  ///< [m], > 0
   /// Palm disc centre = contact centroid + palm_offset * palm axis (the hand frame's z) [m], > 0.
   double palm_offset{0.09};
 };
@@ -74,9 +74,9 @@ const char* to_string(Rejection r);
 
 /// One finger's placement, in the object frame.
 struct FingerPlacement {
-  Eigen::Vector3d p_OC{0.0, 0.0, 0.0};         ///< contact point [m]
-  Eigen::Vector3d normal_O{0.0, 0.0, 1.0};     ///< outward unit surface normal
-  Eigen::Vector3d approach_O{0.0, 0.0, 1.0};   ///< unit, finger axis direction away from the object
+  Eigen::Vector3d p_OC{0.0, 0.0, 0.0};        ///< contact point [m]
+  Eigen::Vector3d normal_O{0.0, 0.0, 1.0};    ///< outward unit surface normal
+  Eigen::Vector3d approach_O{0.0, 0.0, 1.0};  ///< unit, finger axis direction away from the object
 };
 
 /// Checks placements against one object with one hand (BVH built once;

@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "grasp/surface/surface.hpp"
 #include "grasp/solve/wrench.hpp"
+#include "grasp/surface/surface.hpp"
 
 namespace grasp {
 
@@ -36,10 +36,10 @@ struct CandidateSet {
 };
 
 struct SamplerOptions {
-  int fingers{3};             ///< 2..5
-  int candidates{1000};       ///< total, split evenly over the strategies that apply
+  int fingers{3};        ///< 2..5
+  int candidates{1000};  ///< total, split evenly over the strategies that apply
   std::uint64_t seed{0};
-  double mu{0.5};             ///< for the antipodal cone test
+  double mu{0.5};  ///< for the antipodal cone test
   std::vector<Strategy> strategies{Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric};
 };
 

@@ -23,7 +23,7 @@
 namespace grasp {
 
 struct QualityOptions {
-  int pyramid_sides{8};      ///< m, >= 3
+  int pyramid_sides{8};  ///< m, >= 3
   /// Torques are divided by this length [m] before they are compared with forces;
   /// the planner uses the object's largest distance from its centre of mass.
   double torque_length{kNaN};

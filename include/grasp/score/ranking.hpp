@@ -17,8 +17,9 @@ struct GraspAssessment {
   /// hand's max_finger_force.
   bool holds{false};
   bool force_closure{false};
-  double epsilon{0.0};             ///< Ferrari-Canny L1 [N/N], 0 unless force closure
-  double max_normal_force{kNaN};   ///< the least largest normal force that applies the load [N]; NaN if none
+  double epsilon{0.0};  ///< Ferrari-Canny L1 [N/N], 0 unless force closure
+  double max_normal_force{
+      kNaN};  ///< the least largest normal force that applies the load [N]; NaN if none
   /// The largest multiple of the load the grasp applies within max_finger_force:
   /// max_finger_force / max_normal_force. 0 when no distribution exists.
   double capacity{0.0};

@@ -73,11 +73,11 @@ struct ContactForces {
   Eigen::Vector3d equilibrating_force_O{kNaN, kNaN, kNaN};  ///< [N]
   Eigen::Vector3d interaction_force_O{kNaN, kNaN, kNaN};    ///< -F_iI e_i [N]
   Eigen::Vector3d force_O{kNaN, kNaN, kNaN};                ///< their sum [N]
-  double interaction_magnitude{kNaN};  ///< F_iI >= 0 means squeezing [N]
-  double normal_force_predicted{kNaN}; ///< force component along -e_i [N]
-  double normal_force_actual{kNaN};    ///< along the inward true normal; NaN if no normal [N]
-  double tan_phi_predicted{kNaN};      ///< NaN: the finger would have to pull
-  double tan_phi_actual{kNaN};         ///< NaN: no normal given, or the finger would pull
+  double interaction_magnitude{kNaN};                       ///< F_iI >= 0 means squeezing [N]
+  double normal_force_predicted{kNaN};                      ///< force component along -e_i [N]
+  double normal_force_actual{kNaN};  ///< along the inward true normal; NaN if no normal [N]
+  double tan_phi_predicted{kNaN};    ///< NaN: the finger would have to pull
+  double tan_phi_actual{kNaN};       ///< NaN: no normal given, or the finger would pull
   double mu{kNaN};
   /// Slips against the true normal: tan_phi_actual > mu (1 + 1e-9), or the finger
   /// would have to pull. False when no normal is given (check has_normal).
@@ -95,10 +95,10 @@ struct ForceDistribution {
   /// through the centroid; for a zero load it is all NaN and the forces are zero.
   WrenchAxis axis;
   Eigen::Matrix3d R_OB{Eigen::Matrix3d::Constant(kNaN)};  ///< body frame, Z_B along the axis
-  double f{kNaN};        ///< |force| [N]
-  double c{kNaN};        ///< axis component of the moment about the centroid [N m]
+  double f{kNaN};                                         ///< |force| [N]
+  double c{kNaN};                       ///< axis component of the moment about the centroid [N m]
   Eigen::Vector2d p_BA_xy{kNaN, kNaN};  ///< (x$, y$): where the axis meets X_B-Y_B [m]
-  double scale{kNaN};    ///< interaction scale s (kPaper / kCentroid: F_iI = s d_i)
+  double scale{kNaN};                   ///< interaction scale s (kPaper / kCentroid: F_iI = s d_i)
   Interaction interaction_used{Interaction::kPaper};
   double residual_force{kNaN};     ///< |sum F_i - force| [N]
   double residual_moment{kNaN};    ///< |sum (p_i - O) x F_i - M_O| [N m]
@@ -124,8 +124,7 @@ void solve_force_distribution(const Contact* contacts, int n, const Wrench& load
                               const SolveOptions& options, ForceDistribution* out);
 
 /// Convenience overload that validates first (throws std::invalid_argument).
-ForceDistribution solve_force_distribution(const std::vector<Contact>& contacts,
-                                           const Wrench& load,
+ForceDistribution solve_force_distribution(const std::vector<Contact>& contacts, const Wrench& load,
                                            const SolveOptions& options = {});
 
 }  // namespace grasp

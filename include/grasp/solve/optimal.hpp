@@ -76,7 +76,6 @@ OptimalResult solve_optimal_lp(const std::vector<Contact>& contacts, const Wrenc
 /// @param F_I   output, n interaction magnitudes [N] (>= 0 means squeezing)
 /// @return false when GLPK finds no optimum or the input is not finite, lower < 0
 ///         or n < 1; F_I is then left untouched.
-bool min_max_interaction_lp(const Eigen::Vector3d* e, const double* lower, int n,
-                            double* F_I);
+bool min_max_interaction_lp(const Eigen::Vector3d* e, const double* lower, int n, double* F_I);
 
 }  // namespace grasp

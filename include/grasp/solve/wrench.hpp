@@ -16,9 +16,9 @@ namespace grasp {
 /// plus a free couple `couple_O` [N m]. For a held object this is minus its weight,
 /// acting through the centre of mass.
 struct Wrench {
-  Eigen::Vector3d force_O{kNaN, kNaN, kNaN};   ///< [N]
-  Eigen::Vector3d p_OP{0.0, 0.0, 0.0};         ///< point of application [m]
-  Eigen::Vector3d couple_O{0.0, 0.0, 0.0};     ///< free couple [N m]
+  Eigen::Vector3d force_O{kNaN, kNaN, kNaN};  ///< [N]
+  Eigen::Vector3d p_OP{0.0, 0.0, 0.0};        ///< point of application [m]
+  Eigen::Vector3d couple_O{0.0, 0.0, 0.0};    ///< free couple [N m]
 
   /// Moment of the wrench about the point p_OQ [N m].
   Eigen::Vector3d moment_about(const Eigen::Vector3d& p_OQ) const {
@@ -45,7 +45,7 @@ struct WrenchAxis {
   WrenchKind kind{WrenchKind::kZero};
   Eigen::Vector3d direction_O{kNaN, kNaN, kNaN};  ///< unit vector
   Eigen::Vector3d p_OA{kNaN, kNaN, kNaN};         ///< axis point nearest the origin [m]
-  double pitch{kNaN};                              ///< [m]; +inf for a pure couple
+  double pitch{kNaN};                             ///< [m]; +inf for a pure couple
 };
 
 /// Computes the wrench axis: u = F/|F|, h = F.M_O/|F|^2, point F x M_O/|F|^2.

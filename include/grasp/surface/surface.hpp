@@ -23,11 +23,11 @@ namespace grasp {
 /// Topology of a mesh, and what check_and_orient did to it. Triangles with a
 /// repeated vertex index are left out of the analysis (and left as they are).
 struct MeshCheck {
-  bool closed{false};          ///< every edge shared by exactly two triangles (false if none)
-  bool manifold{false};        ///< no non-manifold edges (> 2 triangles) or pinch vertices
+  bool closed{false};    ///< every edge shared by exactly two triangles (false if none)
+  bool manifold{false};  ///< no non-manifold edges (> 2 triangles) or pinch vertices
   /// The input, before any flipping: no two triangles traverse an edge in the same direction.
   bool consistently_oriented{false};
-  bool reoriented{false};      ///< faces were flipped so that normals point outward
+  bool reoriented{false};  ///< faces were flipped so that normals point outward
   /// Connected components, triangles joined across edges shared by exactly two
   /// triangles (a pinch vertex or a non-manifold edge does not join).
   std::size_t components{0};
@@ -46,8 +46,8 @@ MeshCheck check_and_orient(TriangleMesh* mesh);
 /// Volume and centre of mass of the solid a closed, outward-oriented mesh bounds,
 /// at uniform density.
 struct MassProperties {
-  double volume{0.0};                                 ///< [m^3], > 0 when outward
-  Eigen::Vector3d center_of_mass_O{0.0, 0.0, 0.0};   ///< [m]
+  double volume{0.0};                               ///< [m^3], > 0 when outward
+  Eigen::Vector3d center_of_mass_O{0.0, 0.0, 0.0};  ///< [m]
 };
 /// By the divergence theorem (signed tetrahedra from the bounding-box centre):
 /// exact up to rounding for a closed outward mesh. For an open mesh the numbers
@@ -58,9 +58,9 @@ MassProperties mass_properties(const TriangleMesh& mesh);
 
 /// A point on the surface with its outward face normal.
 struct SurfacePoint {
-  Eigen::Vector3d p_OS{0.0, 0.0, 0.0};       ///< [m]
-  Eigen::Vector3d normal_O{0.0, 0.0, 1.0};   ///< outward unit normal of the face
-  int triangle{-1};                          ///< index into mesh().triangles; -1 if none
+  Eigen::Vector3d p_OS{0.0, 0.0, 0.0};      ///< [m]
+  Eigen::Vector3d normal_O{0.0, 0.0, 1.0};  ///< outward unit normal of the face
+  int triangle{-1};                         ///< index into mesh().triangles; -1 if none
 };
 
 /// Spatial queries over a fixed mesh (an AABB tree built once). Degenerate
