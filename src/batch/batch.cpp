@@ -1,4 +1,5 @@
 #include "grasp/batch/batch.hpp"
+#include "grasp/common/timing.hpp"
 
 #include <cerrno>
 #include <chrono>
@@ -16,8 +17,6 @@
 
 namespace grasp {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The output file, open for appending; closed when destroyed.
 class RecordFile {
@@ -136,7 +135,7 @@ BatchSummary run_batch(const std::vector<std::string>& meshes, const BatchOption
     if (on_record) on_record(record, tally.summary());
   });
   file.sync();
-  return tally.finish(std::chrono::duration<double>(Clock::now() - t0).count());
+  return tally.finish(seconds_since(t0));
 }
 
 std::string summary_json(const BatchSummary& s) { return batch_json::summary_text(s); }

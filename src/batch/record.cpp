@@ -8,15 +8,10 @@
 #include <stdexcept>
 
 #include "batch/batch_json.hpp"
+#include "grasp/common/timing.hpp"
 
 namespace grasp {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // The cause of a failure: the message without the leading "path: ", cut at the
 // first detail, so that failures group ("cannot open", "not closed", ...).

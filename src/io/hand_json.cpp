@@ -5,26 +5,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_read.hpp"
+
 #include "grasp/io/json_io.hpp"
 
 namespace grasp {
 namespace {
 
+using json_read::fail;
+using json_read::type_of;
 using nlohmann::json;
 using nlohmann::ordered_json;
-
-[[noreturn]] void fail(const std::string& source, const std::string& field,
-                       const std::string& what) {
-  throw std::invalid_argument(source + ": " + field + ": " + what);
-}
 
 std::string preset_list() {
   std::string s;
   for (const std::string& n : hand_preset_names()) s += (s.empty() ? "" : ", ") + n;
   return s;
 }
-
-std::string type_of(const json& j) { return j.is_null() ? "null" : j.type_name(); }
 
 double read_double(const json& j, const std::string& source, const char* field) {
   if (!j.is_number())

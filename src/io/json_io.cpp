@@ -13,21 +13,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/json_read.hpp"
+
 namespace grasp {
 namespace {
 
+using json_read::fail;
+using json_read::type_of;
 using nlohmann::json;
 using nlohmann::ordered_json;
-
-[[noreturn]] void fail(const std::string& source, const std::string& field,
-                       const std::string& what) {
-  throw std::invalid_argument(source + ": " + field + ": " + what);
-}
-
-std::string type_of(const json& j) {
-  if (j.is_null()) return "null";
-  return j.type_name();
-}
 
 double read_number(const json& j, const std::string& source, const std::string& field) {
   if (!j.is_number()) fail(source, field, "must be a number, got " + type_of(j) + " " + j.dump());

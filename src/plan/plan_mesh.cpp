@@ -8,6 +8,7 @@
 #include "grasp/common/errors.hpp"
 #include "grasp/common/geometry.hpp"
 #include "grasp/common/parallel.hpp"
+#include "grasp/common/timing.hpp"
 #include "grasp/io/file_hash.hpp"
 #include "grasp/mesh/mesh.hpp"
 #include "grasp/surface/surface.hpp"
@@ -15,12 +16,7 @@
 namespace grasp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Eigen::Vector3d;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 HandModel checked_hand(const PlanRequest& req) {
   const int n = req.plan.sampler.fingers;

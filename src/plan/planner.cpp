@@ -8,16 +8,12 @@
 
 #include "grasp/common/frames.hpp"
 #include "grasp/common/parallel.hpp"
+#include "grasp/common/timing.hpp"
 
 namespace grasp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Eigen::Vector3d;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // One candidate's evaluation, written by exactly one worker.
 struct Evaluation {
