@@ -7,7 +7,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -20,6 +19,7 @@
 
 #include "grasp/common/frames.hpp"
 #include "grasp/common/geometry.hpp"
+#include "grasp/common/parallel.hpp"
 #include "grasp/reach/hand.hpp"
 
 namespace grasp {
@@ -150,24 +150,18 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
     parts[1].assign(mid, tris.end());
   }
   m.bvhs.resize(chunks);
-  std::vector<bool> built(chunks, false);
-  auto build = [&](int c) {
+  std::vector<char> built(chunks, 0);  // not vector<bool>: its bits would race
+  auto build = [&](std::size_t c) {
     auto bvh = std::make_unique<Bvh>();
     if (bvh->beginModel(static_cast<int>(parts[c].size()), nv) == fcl::BVH_OK &&
         bvh->addSubModel(mesh.vertices, parts[c]) == fcl::BVH_OK &&
         bvh->endModel() == fcl::BVH_OK) {
       bvh->computeLocalAABB();
       m.bvhs[c] = std::move(bvh);
-      built[c] = true;
+      built[c] = 1;
     }
   };
-  if (chunks > 1 && build_threads != 1) {
-    std::thread other(build, 1);
-    build(0);
-    other.join();
-  } else {
-    for (int c = 0; c < chunks; ++c) build(c);
-  }
+  parallel_for(static_cast<std::size_t>(chunks), build_threads == 1 ? 1 : 2, build);
   for (int c = 0; c < chunks; ++c)
     if (!built[c]) throw std::invalid_argument("Reachability: FCL could not build the mesh's BVH");
   m.finger = fcl::Capsuled(hand.finger_radius, hand.finger_length);
