@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The whole test suite again, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (any report fails the run), in build-sanitize/.
+# -O1 rather than Release's -O3: it halves the build on 2 cores, and without
+# -ffast-math the floating-point results are the same (the golden test checks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DGRASP_SANITIZE=ON -DGRASP_WERROR=ON \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
   -DGRASP_BUILD_BENCH=OFF ${GRASP_CMAKE_ARGS:-} >/dev/null
 cmake --build build-sanitize -j"$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
