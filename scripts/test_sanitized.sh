@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite again, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (any report fails the run), in build-sanitize/.
-# -O1 rather than Release's -O3: it halves the build on 2 cores, and without
+# -O1 rather than Release's -O3, for a quicker build on 2 cores; without
 # -ffast-math the floating-point results are the same (the golden test checks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
