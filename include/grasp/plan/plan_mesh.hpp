@@ -89,7 +89,8 @@ struct MeshPlan {
 /// Plans one mesh. The result is the same for every thread count.
 /// @throws InputError or std::invalid_argument for bad input (the mesh file, units,
 ///   fingers against the hand, an open mesh without --com and --mass, a zero volume);
-///   FileError when the mesh cannot be read.
+///   a missing or unreadable mesh file is std::invalid_argument from load_mesh too
+///   (only hashing throws FileError so far).
 MeshPlan plan_mesh(const PlanRequest& request);
 
 /// The hand used when PlanRequest::hand is unset: "parallel-jaw" for 2 fingers,
