@@ -28,7 +28,8 @@ Vector3d vec(const json& j) {
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
-// Equilibrium residual (relative) and the worst friction use of the reported forces.
+// Equilibrium residual (relative; moments over the characteristic length) and the worst friction
+// use of the reported forces.
 struct Reported {
   double residual{grasp::kNaN};
   double worst_tan_over_mu{grasp::kNaN};  ///< inf when a finger pulls
@@ -36,7 +37,8 @@ struct Reported {
 };
 
 Reported check_reported(const std::vector<grasp::Contact>& cs, const std::vector<Vector3d>& F,
-                        const grasp::Wrench& load, const std::vector<Vector3d>& torsion) {
+                        const grasp::Wrench& load, const std::vector<Vector3d>& torsion,
+                        double length) {
   Reported r;
   Vector3d f = Vector3d::Zero(), m = Vector3d::Zero();
   double worst = 0, scale = 0;
@@ -51,7 +53,7 @@ Reported check_reported(const std::vector<grasp::Contact>& cs, const std::vector
   }
   const double size = load.force_O.norm() + scale;
   r.residual =
-      ((f - load.force_O).norm() + (m - load.moment_about(Vector3d::Zero())).norm() / 0.1) /
+      ((f - load.force_O).norm() + (m - load.moment_about(Vector3d::Zero())).norm() / length) /
       std::max(size, 1e-300);
   r.worst_tan_over_mu = worst;
   return r;
@@ -104,7 +106,7 @@ int main(int argc, char** argv) {
     }
     const grasp::GraspQuality quality =
         grasp::grasp_quality(cs.data(), static_cast<int>(cs.size()), com, q);
-    const Reported rep = check_reported(cs, F, load, torsion);
+    const Reported rep = check_reported(cs, F, load, torsion, q.torque_length);
     const double opt_mu = optimum(cs, load, mu), opt_margin = optimum(cs, load, mu / safety);
     json out = {
         {"rank", g["rank"]},
