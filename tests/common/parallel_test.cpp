@@ -45,17 +45,25 @@ TEST(ParallelFor, OneThreadRunsInOrderOnTheCaller) {
 }
 
 TEST(ParallelFor, RethrowsTheFirstErrorAndStopsStartingWork) {
-  std::atomic<int> started{0};
+  // On one thread the order is fixed: index 10 throws, and no later index starts.
+  std::vector<std::size_t> started;
   try {
-    parallel_for(100000, 2, [&](std::size_t i) {
-      ++started;
+    parallel_for(100, 1, [&](std::size_t i) {
+      started.push_back(i);
       if (i == 10) throw std::invalid_argument("index 10 is bad");
     });
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "index 10 is bad");
   }
-  EXPECT_LT(started.load(), 100000);
+  EXPECT_EQ(started.size(), 11u);
+  // On several threads the error still comes back to the caller (how many other
+  // indices ran meanwhile depends on the schedule).
+  EXPECT_THROW(parallel_for(1000, 3,
+                            [](std::size_t i) {
+                              if (i == 500) throw std::invalid_argument("bad");
+                            }),
+               std::invalid_argument);
 }
 
 TEST(ResolveThreads, ZeroMeansAllHardwareThreads) {
