@@ -97,6 +97,9 @@ void validate_lp_problem(const Contact* contacts, int n, const Wrench& load,
   if (!all_finite(load.force_O)) throw std::invalid_argument("load.force must be finite");
   if (!all_finite(load.p_OP)) throw std::invalid_argument("load.point must be finite");
   if (!all_finite(load.couple_O)) throw std::invalid_argument("load.couple must be finite");
+  if (!(std::isfinite(options.torsion) && options.torsion >= 0.0))
+    throw std::invalid_argument("torsion must be finite and >= 0, got " +
+                                std::to_string(options.torsion));
 }
 
 /// Geometry shared by both pyramid kinds.
@@ -113,12 +116,14 @@ struct Setup {
   std::vector<Eigen::Vector3d> tangent2_O;
   std::vector<Eigen::Vector3d> r_O;  ///< (p_i - O) / L, dimensionless
   std::vector<double> mu;
+  double torsion{0.0};  ///< soft-contact torsion per newton of normal force, over L
 };
 
-Setup make_setup(const Contact* contacts, int n, const Wrench& load, int m) {
+Setup make_setup(const Contact* contacts, int n, const Wrench& load,
+                 const OptimalOptions& options) {
   Setup s;
   s.n = n;
-  s.m = m;
+  s.m = options.pyramid_sides;
   for (int i = 0; i < n; ++i) s.centroid_O += contacts[i].p_OC;
   s.centroid_O /= n;
   double sum_sq = 0.0;
@@ -137,6 +142,7 @@ Setup make_setup(const Contact* contacts, int n, const Wrench& load, int m) {
     s.r_O.push_back((contacts[i].p_OC - s.centroid_O) / s.length_scale);
     s.mu.push_back(contacts[i].mu);
   }
+  s.torsion = options.torsion / s.length_scale;
   return s;
 }
 
@@ -144,6 +150,7 @@ Setup make_setup(const Contact* contacts, int n, const Wrench& load, int m) {
 void finish_solution(const Setup& s, OptimalSolution* out) {
   out->normal_force.assign(s.n, kNaN);
   out->tan_phi.assign(s.n, kNaN);
+  if (out->torsion.size() != static_cast<size_t>(s.n)) out->torsion.assign(s.n, 0.0);
   for (int i = 0; i < s.n; ++i) {
     const Eigen::Vector3d& F = out->force_O[i];
     const double normal = -F.dot(s.normal_O[i]);
@@ -170,21 +177,31 @@ std::vector<Eigen::Vector3d> pyramid_edges(const Setup& s, double slope_factor) 
   return edge;
 }
 
+/// Soft contacts add a free torsion column per contact and two rows bounding it.
+bool soft(const Setup& s) { return s.torsion > 0.0; }
+
 /// The LP's columns, objective and row bounds. Variables (scaled by 1/force_scale):
-/// lambda_ij in columns 1..n*m, t last. Rows 1..n: sum_j lambda_ij - t <= 0; rows
-/// n+1..n+3 force balance; rows n+4..n+6 moment balance about the centroid, divided
-/// by the length scale. Returns the column of t.
+/// lambda_ij in columns 1..n*m; for soft contacts, tau_i / L in columns n*m+1..n*m+n
+/// (free); t last. Rows 1..n: sum_j lambda_ij - t <= 0; rows n+1..n+3 force
+/// balance; rows n+4..n+6 moment balance about the centroid, divided by the length
+/// scale; for soft contacts, rows n+7..3n+6: +-tau_i / L - (torsion / L) sum_j
+/// lambda_ij <= 0. Returns the column of t.
 int set_up_pyramid_lp(const Setup& s, glp_prob* lp) {
   const int n = s.n;
   glp_set_obj_dir(lp, GLP_MIN);
   const int num_lambda = n * s.m;
-  const int col_t = num_lambda + 1;
+  const int num_tau = soft(s) ? n : 0;
+  const int col_t = num_lambda + num_tau + 1;
   glp_add_cols(lp, col_t);
   for (int c = 1; c <= col_t; ++c) glp_set_col_bnds(lp, c, GLP_LO, 0.0, 0.0);
+  for (int c = num_lambda + 1; c <= num_lambda + num_tau; ++c)
+    glp_set_col_bnds(lp, c, GLP_FR, 0.0, 0.0);
   glp_set_obj_coef(lp, col_t, 1.0);
 
-  glp_add_rows(lp, n + 6);
+  glp_add_rows(lp, n + 6 + 2 * num_tau);
   for (int i = 1; i <= n; ++i) glp_set_row_bnds(lp, i, GLP_UP, 0.0, 0.0);
+  for (int i = n + 7; i <= 3 * num_tau + 6 && num_tau > 0; ++i)
+    glp_set_row_bnds(lp, i, GLP_UP, 0.0, 0.0);
   // Right-hand sides of order one; round-off is dropped as in the matrix, so that a
   // row with no coefficients (e.g. a moment about the line through two contacts) is
   // not made infeasible by 1e-17 of noise.
@@ -217,6 +234,16 @@ Triplets pyramid_matrix(const Setup& s, const std::vector<Eigen::Vector3d>& edge
         a.add(n + 1 + r, col, v[r]);
         a.add(n + 4 + r, col, moment[r]);
       }
+      if (soft(s)) {
+        a.add(n + 7 + 2 * i, col, -s.torsion);
+        a.add(n + 8 + 2 * i, col, -s.torsion);
+      }
+    }
+    if (soft(s)) {
+      const int col_tau = n * m + i + 1;
+      for (int r = 0; r < 3; ++r) a.add(n + 4 + r, col_tau, s.normal_O[i][r]);
+      a.add(n + 7 + 2 * i, col_tau, 1.0);
+      a.add(n + 8 + 2 * i, col_tau, -1.0);
     }
   }
   return a;
@@ -237,6 +264,7 @@ OptimalSolution solve_pyramid(const Setup& s, double slope_factor) {
   out.force_O.assign(n, Eigen::Vector3d::Constant(kNaN));
   out.normal_force.assign(n, kNaN);
   out.tan_phi.assign(n, kNaN);
+  out.torsion.assign(n, kNaN);
 
   const std::vector<Eigen::Vector3d> edge = pyramid_edges(s, slope_factor);
   LpGuard guard;
@@ -254,6 +282,9 @@ OptimalSolution solve_pyramid(const Setup& s, double slope_factor) {
     }
     out.force_O[i] = F * s.force_scale;
   }
+  out.torsion.assign(n, 0.0);
+  for (int i = 0; i < n && soft(s); ++i)
+    out.torsion[i] = glp_get_col_prim(lp, n * m + i + 1) * s.force_scale * s.length_scale;
   finish_solution(s, &out);
   return out;
 }
@@ -264,11 +295,11 @@ OptimalResult solve_optimal_lp(const Contact* contacts, int n, const Wrench& loa
                                const OptimalOptions& options) {
   validate_lp_problem(contacts, n, load, options);
   const int m = options.pyramid_sides;
-  const Setup setup = make_setup(contacts, n, load, m);
+  const Setup setup = make_setup(contacts, n, load, options);
   OptimalResult result;
   result.pyramid_sides = m;
   result.inscribed = solve_pyramid(setup, 1.0);
-  result.circumscribed = solve_pyramid(setup, 1.0 / std::cos(kPi / m));
+  if (options.circumscribed) result.circumscribed = solve_pyramid(setup, 1.0 / std::cos(kPi / m));
   return result;
 }
 

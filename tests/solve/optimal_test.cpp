@@ -387,5 +387,98 @@ TEST(MinMaxInteractionLp, InfeasibleLeavesOutputUntouched) {
   EXPECT_FALSE(min_max_interaction_lp(e, negative, 2, F_I));
 }
 
+// ---------------------------------------------------------------------------------
+// Hand-computed optima: a pinch across a box, x = -a and x = +a, normals -x and +x.
+
+std::vector<Contact> pinch(double a, double mu) {
+  std::vector<Contact> c(2);
+  c[0].p_OC = Eigen::Vector3d(-a, 0, 0);
+  c[0].normal_O = Eigen::Vector3d(-1, 0, 0);
+  c[1].p_OC = Eigen::Vector3d(a, 0, 0);
+  c[1].normal_O = Eigen::Vector3d(1, 0, 0);
+  for (Contact& k : c) k.mu = mu;
+  return c;
+}
+
+// Lifting W through the centroid: each finger carries W/2 by friction, so the
+// least normal force is W / (2 mu); the inscribed pyramid is within 1/cos(pi/m).
+TEST(OptimalLp, PinchLiftingItsWeightNeedsHalfTheWeightOverMu) {
+  const double W = 9.81, mu = 0.5;
+  Wrench load;
+  load.force_O = Eigen::Vector3d(0, 0, W);
+  load.p_OP = Eigen::Vector3d::Zero();
+  load.couple_O.setZero();
+  OptimalOptions o;
+  o.pyramid_sides = 16;
+  const OptimalResult r = solve_optimal_lp(pinch(0.03, mu), load, o);
+  ASSERT_TRUE(r.inscribed.feasible);
+  ASSERT_TRUE(r.circumscribed.feasible);
+  const double exact = W / (2 * mu);
+  EXPECT_GE(r.inscribed.max_normal_force, exact * (1 - 1e-9));
+  EXPECT_LE(r.inscribed.max_normal_force, exact / std::cos(kPi / 16) * (1 + 1e-9));
+  EXPECT_LE(r.circumscribed.max_normal_force, exact * (1 + 1e-9));
+  EXPECT_EQ(r.inscribed.torsion, std::vector<double>(2, 0.0));
+}
+
+// A couple T about the line through two point contacts cannot be resisted; soft
+// fingers resist it by torsion alone: tau_i = T/2 each, |tau| <= gamma N gives
+// N = T / (2 gamma) exactly (no tangential force is needed).
+TEST(OptimalLp, SoftPinchResistsATorqueAboutItsLine) {
+  const double T = 0.2, mu = 0.5, gamma = soft_contact_torsion(mu, 0.006);
+  EXPECT_DOUBLE_EQ(gamma, 0.002);
+  Wrench load;
+  load.force_O.setZero();
+  load.p_OP.setZero();
+  load.couple_O = Eigen::Vector3d(T, 0, 0);
+  EXPECT_FALSE(solve_optimal_lp(pinch(0.03, mu), load).inscribed.feasible);
+  OptimalOptions o;
+  o.torsion = gamma;
+  const OptimalResult r = solve_optimal_lp(pinch(0.03, mu), load, o);
+  ASSERT_TRUE(r.inscribed.feasible);
+  EXPECT_NEAR(r.inscribed.max_normal_force, T / (2 * gamma), 1e-6 * T / gamma);
+  EXPECT_NEAR(r.circumscribed.max_normal_force, T / (2 * gamma), 1e-6 * T / gamma);
+  ASSERT_EQ(r.inscribed.torsion.size(), 2u);
+  // tau_0 n_0 + tau_1 n_1 = T x, with n_0 = -x and n_1 = +x.
+  EXPECT_NEAR(-r.inscribed.torsion[0] + r.inscribed.torsion[1], T, 1e-9);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_LE(std::abs(r.inscribed.torsion[i]),
+              gamma * r.inscribed.normal_force[i] * (1 + 1e-7) + 1e-12);
+}
+
+// A weight W hanging a distance d off the pinch line: each finger lifts W/2 and
+// twists d W / 2, so N = max(W / (2 mu), d W / (2 gamma)) in the independent model.
+TEST(OptimalLp, SoftPinchOfAnOffCentreWeight) {
+  const double W = 2.0, mu = 0.6, a = 0.03;
+  const double gamma = soft_contact_torsion(mu, 0.01);
+  for (const double d : {0.001, 0.004, 0.02}) {
+    Wrench load;
+    load.force_O = Eigen::Vector3d(0, 0, W);
+    load.p_OP = Eigen::Vector3d(0, d, 0);
+    load.couple_O.setZero();
+    OptimalOptions o;
+    o.pyramid_sides = 64;
+    o.torsion = gamma;
+    const OptimalResult r = solve_optimal_lp(pinch(a, mu), load, o);
+    ASSERT_TRUE(r.inscribed.feasible) << d;
+    const double exact = std::max(W / (2 * mu), d * W / (2 * gamma));
+    EXPECT_GE(r.inscribed.max_normal_force, exact * (1 - 1e-7)) << d;
+    EXPECT_LE(r.inscribed.max_normal_force, exact / std::cos(kPi / 64) * (1 + 1e-7)) << d;
+    EXPECT_LE(r.circumscribed.max_normal_force, exact * (1 + 1e-7)) << d;
+  }
+}
+
+TEST(OptimalLp, RejectsABadTorsionAndCanSkipTheBracket) {
+  OptimalOptions o;
+  o.torsion = -1.0;
+  EXPECT_THROW(solve_optimal_lp(pinch(0.03, 0.5), sphere_load(), o), std::invalid_argument);
+  o.torsion = kNaN;
+  EXPECT_THROW(solve_optimal_lp(pinch(0.03, 0.5), sphere_load(), o), std::invalid_argument);
+  OptimalOptions skip;
+  skip.circumscribed = false;
+  const OptimalResult r = solve_optimal_lp(sphere_contacts(), sphere_load(), skip);
+  EXPECT_TRUE(r.inscribed.feasible);
+  EXPECT_FALSE(r.circumscribed.feasible);
+}
+
 }  // namespace
 }  // namespace grasp

@@ -24,7 +24,21 @@ namespace grasp {
 struct OptimalOptions {
   /// Number of edges m of each friction pyramid; must be >= 3.
   int pyramid_sides{8};
+  /// Soft-finger contacts (Murray, Li & Sastry's model): besides its force, each
+  /// finger may apply a torque tau_i about its normal with |tau_i| <= torsion *
+  /// (normal force). Per newton of normal force [m], >= 0; 0 gives point contacts
+  /// with friction. For a uniform pressure over a patch of radius a, the torsion is
+  /// (2/3) mu a (soft_contact_torsion).
+  double torsion{0.0};
+  /// Also solve the circumscribed pyramid (the lower bracket); the planner skips it.
+  bool circumscribed{true};
 };
+
+/// The torsion limit per newton of normal force of a circular contact patch of
+/// radius `contact_radius` [m] under uniform pressure: (2/3) mu a [m].
+inline double soft_contact_torsion(double mu, double contact_radius) {
+  return 2.0 / 3.0 * mu * contact_radius;
+}
 
 /// One LP solve with one kind of friction pyramid.
 struct OptimalSolution {
@@ -35,6 +49,9 @@ struct OptimalSolution {
   /// Tangential over normal force with respect to the true normal; NaN when the
   /// normal force is <= 0.
   std::vector<double> tan_phi;
+  /// Torque each finger applies about its outward unit normal [N m] (soft contacts;
+  /// all 0 for point contacts). The moment on the object is torsion_i * n_i.
+  std::vector<double> torsion;
 };
 
 /// Both linearisations of the friction cones, which bracket the true optimum.
@@ -49,7 +66,8 @@ struct OptimalResult {
 };
 
 /// Minimises the largest normal force over all force distributions that balance
-/// `load` (sum F_i = force_O, sum p_i x F_i = load.moment_about(0)) with each force
+/// `load` (sum F_i = force_O, sum p_i x F_i + tau_i n_i = load.moment_about(0),
+/// tau_i = 0 unless options.torsion > 0) with each force
 /// inside its friction pyramid about the true normal. Needs normals (any non-zero
 /// length; they are normalised). Each force is F_i = sum_j lambda_ij v_ij with
 /// lambda >= 0 and pyramid edges v_ij = -n_i + k (cos theta_j t1 + sin theta_j t2),
@@ -61,7 +79,9 @@ struct OptimalResult {
 /// @param n        number of contacts, >= 1
 /// @throws std::invalid_argument if a contact has no normal ("contacts[i].normal is
 ///         required by the LP solver ..."), a zero-length normal, a non-finite position,
-///         mu not finite and > 0, a non-finite load, n < 1, or pyramid_sides < 3.
+///         mu not finite and > 0, a non-finite load, n < 1, pyramid_sides < 3, or a
+///         torsion that is negative or not finite. With circumscribed = false, the
+///         circumscribed solution is left empty (feasible = false).
 OptimalResult solve_optimal_lp(const Contact* contacts, int n, const Wrench& load,
                                const OptimalOptions& options = {});
 
