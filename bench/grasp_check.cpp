@@ -5,6 +5,10 @@
 //    64-sided inscribed pyramids: within 0.12 % of the cones) and its optimum, at
 //    mu and at mu/safety (the planner's friction margin);
 //  - whether the REPORTED forces apply the load and stay inside the true cones.
+// Soft fingers: when the plan's hand has a contact_radius a > 0, each finger may
+// also apply a torque about its normal of up to (2/3) mu a times its normal force
+// (Murray, Li & Sastry's model), in all three checks; the reported "torsion" (N m
+// about the outward normal) is checked against that limit.
 // One JSON line per grasp on standard output.
 //   grasp_check PLAN.json
 #include <cmath>
@@ -37,19 +41,23 @@ struct Reported {
 };
 
 Reported check_reported(const std::vector<grasp::Contact>& cs, const std::vector<Vector3d>& F,
-                        const grasp::Wrench& load, const std::vector<Vector3d>& torsion,
-                        double length) {
+                        const grasp::Wrench& load, const std::vector<double>& torsion,
+                        double length, double radius) {
   Reported r;
   Vector3d f = Vector3d::Zero(), m = Vector3d::Zero();
   double worst = 0, scale = 0;
   for (size_t i = 0; i < cs.size(); ++i) {
     f += F[i];
-    m += cs[i].p_OC.cross(F[i]) + torsion[i];
-    scale += F[i].norm();
     const Vector3d n = cs[i].normal_O.normalized();
+    m += cs[i].p_OC.cross(F[i]) + torsion[i] * n;
+    scale += F[i].norm();
     const double fn = -F[i].dot(n);
     r.max_normal_force = std::max(r.max_normal_force, fn);
     worst = fn > 0 ? std::max(worst, (F[i] + fn * n).norm() / fn / cs[i].mu) : INFINITY;
+    if (torsion[i] != 0.0) {
+      const double limit = grasp::soft_contact_torsion(cs[i].mu, radius) * fn;
+      worst = limit > 0 ? std::max(worst, std::abs(torsion[i]) / limit) : INFINITY;
+    }
   }
   const double size = load.force_O.norm() + scale;
   r.residual =
@@ -59,10 +67,13 @@ Reported check_reported(const std::vector<grasp::Contact>& cs, const std::vector
   return r;
 }
 
-double optimum(std::vector<grasp::Contact> cs, const grasp::Wrench& load, double mu) {
+double optimum(std::vector<grasp::Contact> cs, const grasp::Wrench& load, double mu,
+               double radius) {
   for (auto& c : cs) c.mu = mu;
   grasp::OptimalOptions o;
   o.pyramid_sides = 64;
+  o.torsion = grasp::soft_contact_torsion(mu, radius);
+  o.circumscribed = false;
   const grasp::OptimalResult r = grasp::solve_optimal_lp(cs, load, o);
   return r.inscribed.feasible ? r.inscribed.max_normal_force : INFINITY;
 }
@@ -92,9 +103,12 @@ int main(int argc, char** argv) {
   const Vector3d lo = vec(plan["mesh"]["bbox"]["min"]), hi = vec(plan["mesh"]["bbox"]["max"]);
   grasp::QualityOptions q;
   q.torque_length = 0.5 * (hi - lo).norm();  // the checker's own characteristic length
+  const double radius = plan["hand"].value("contact_radius", 0.0);
+  q.torsion = grasp::soft_contact_torsion(mu, radius);
   for (const json& g : plan["grasps"]) {
     std::vector<grasp::Contact> cs;
-    std::vector<Vector3d> F, torsion;
+    std::vector<Vector3d> F;
+    std::vector<double> torsion;
     for (const json& c : g["contacts"]) {
       grasp::Contact k;
       k.p_OC = vec(c["position"]);
@@ -102,16 +116,20 @@ int main(int argc, char** argv) {
       k.mu = mu;
       cs.push_back(k);
       F.push_back(vec(c["force"]));
-      torsion.push_back(c.contains("torsion") ? vec(c["torsion"]) : Vector3d::Zero());
+      torsion.push_back(c.contains("torsion") && c["torsion"].is_number()
+                            ? c["torsion"].get<double>()
+                            : 0.0);
     }
     const grasp::GraspQuality quality =
         grasp::grasp_quality(cs.data(), static_cast<int>(cs.size()), com, q);
-    const Reported rep = check_reported(cs, F, load, torsion, q.torque_length);
-    const double opt_mu = optimum(cs, load, mu), opt_margin = optimum(cs, load, mu / safety);
+    const Reported rep = check_reported(cs, F, load, torsion, q.torque_length, radius);
+    const double opt_mu = optimum(cs, load, mu, radius);
+    const double opt_margin = optimum(cs, load, mu / safety, radius);
     json out = {
         {"rank", g["rank"]},
         {"score", g["score"]},
         {"planner_holds", g["holds"]},
+        {"capacity", g.contains("capacity") ? g["capacity"]["load_multiple"] : json(nullptr)},
         {"force_closure", quality.force_closure},
         {"epsilon", quality.epsilon},
         {"load_feasible", std::isfinite(opt_mu)},

@@ -23,7 +23,9 @@ int run_plan(const PlanCommandArgs& args) {
   const MeshPlan plan = plan_mesh(build_request(args.plan));
   for (const std::string& w : plan.warnings) std::cerr << "grasp: warning: " << w << "\n";
   emit(dump_pretty(plan_json(plan)), args.output);
-  return plan.found() ? kExitOk : kExitNoAnswer;
+  if (plan.holds()) return kExitOk;
+  std::cerr << "grasp: " << plan.mesh.file << ": " << why_none(plan) << "\n";
+  return kExitNoAnswer;
 }
 
 }  // namespace

@@ -18,45 +18,71 @@ const Names<Strategy>& strategy_names() {
   return kNames;
 }
 
-constexpr const char* kWeightNames = "concurrency, axis, friction, force, isotropy";
-const std::pair<const char*, double HeuristicWeights::*> kWeightTerms[] = {
-    {"concurrency", &HeuristicWeights::concurrency},
-    {"axis", &HeuristicWeights::axis},
-    {"friction", &HeuristicWeights::friction},
-    {"force", &HeuristicWeights::force},
-    {"isotropy", &HeuristicWeights::isotropy}};
+// A set of NAME=VALUE weights: the option's name, its terms and their names.
+template <class Weights>
+struct WeightTerms {
+  const char* option;
+  const char* names;
+  std::vector<std::pair<const char*, double Weights::*>> terms;
+};
 
-// Sets one NAME=VALUE term. @throws std::invalid_argument naming --weights.
-void set_weight(const std::string& item, HeuristicWeights* w) {
+const WeightTerms<HeuristicWeights>& posture_terms() {
+  static const WeightTerms<HeuristicWeights> kTerms{
+      "--weights",
+      "concurrency, axis, friction, force, isotropy",
+      {{"concurrency", &HeuristicWeights::concurrency},
+       {"axis", &HeuristicWeights::axis},
+       {"friction", &HeuristicWeights::friction},
+       {"force", &HeuristicWeights::force},
+       {"isotropy", &HeuristicWeights::isotropy}}};
+  return kTerms;
+}
+
+const WeightTerms<RankingWeights>& ranking_terms() {
+  static const WeightTerms<RankingWeights> kTerms{"--rank-weights",
+                                                  "posture, epsilon, force",
+                                                  {{"posture", &RankingWeights::posture},
+                                                   {"epsilon", &RankingWeights::epsilon},
+                                                   {"force", &RankingWeights::force}}};
+  return kTerms;
+}
+
+// Sets one NAME=VALUE term. @throws std::invalid_argument naming the option.
+template <class Weights>
+void set_weight(const WeightTerms<Weights>& t, const std::string& item, Weights* w) {
+  const std::string option = t.option;
   const auto eq = item.find('=');
   if (eq == std::string::npos)
-    throw std::invalid_argument("--weights: '" + item +
-                                "' is not NAME=VALUE (names: " + std::string(kWeightNames) + ")");
+    throw std::invalid_argument(option + ": '" + item +
+                                "' is not NAME=VALUE (names: " + std::string(t.names) + ")");
   const std::string name = item.substr(0, eq);
   double value;
   try {
     value = std::stod(item.substr(eq + 1));
   } catch (const std::exception&) {
-    throw std::invalid_argument("--weights: " + name + ": not a number");
+    throw std::invalid_argument(option + ": " + name + ": not a number");
   }
   if (!(value >= 0) || !std::isfinite(value))
-    throw std::invalid_argument("--weights: " + name + ": must be a finite number >= 0");
-  for (const auto& [term, member] : kWeightTerms) {
+    throw std::invalid_argument(option + ": " + name + ": must be a finite number >= 0");
+  for (const auto& [term, member] : t.terms) {
     if (name == term) {
       w->*member = value;
       return;
     }
   }
-  throw std::invalid_argument("--weights: unknown term '" + name + "'; use " + kWeightNames);
+  throw std::invalid_argument(option + ": unknown term '" + name + "'; use " + t.names);
 }
 
 // The default weights with the given terms changed; an empty item is skipped.
-HeuristicWeights parse_weights(const std::vector<std::string>& items) {
-  HeuristicWeights w;
+template <class Weights>
+Weights parse_weights(const WeightTerms<Weights>& t, const std::vector<std::string>& items) {
+  Weights w;
   for (const std::string& item : items)
-    if (!item.empty()) set_weight(item, &w);
-  if (w.concurrency + w.axis + w.friction + w.force + w.isotropy <= 0)
-    throw std::invalid_argument("--weights: at least one weight must be > 0");
+    if (!item.empty()) set_weight(t, item, &w);
+  double total = 0;
+  for (const auto& term : t.terms) total += w.*(term.second);
+  if (total <= 0)
+    throw std::invalid_argument(std::string(t.option) + ": at least one weight must be > 0");
   return w;
 }
 
@@ -110,10 +136,25 @@ void add_ranking_options(CLI::App* cmd, PlanArgs* a, bool with_threads) {
       ->default_str("10");
   cmd->add_option_function<std::vector<std::string>>(
          "--weights",
-         [&p](const std::vector<std::string>& items) { p.weights = parse_weights(items); },
-         "Score weights, e.g. concurrency=0.3,axis=0.3,friction=0.2,force=0.1,isotropy=0.1")
+         [&p](const std::vector<std::string>& items) {
+           p.weights = parse_weights(posture_terms(), items);
+         },
+         "Posture heuristic weights, e.g. "
+         "concurrency=0.3,axis=0.3,friction=0.2,force=0.1,isotropy=0.1")
       ->delimiter(',')
       ->allow_extra_args(false);
+  cmd->add_option_function<std::vector<std::string>>(
+         "--rank-weights",
+         [&p](const std::vector<std::string>& items) {
+           p.ranking = parse_weights(ranking_terms(), items);
+         },
+         "Score weights within a tier, e.g. posture=0.4,epsilon=0.3,force=0.3")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  cmd->add_option("--refine", p.refine,
+                  "Candidates (best posture first) the refinement checks; at least --top")
+      ->check(CLI::Range(1, 1'000'000))
+      ->default_str("100");
   add_names_option(cmd, "--strategies", p.sampler.strategies, strategy_names(),
                    "Candidate strategies, comma-separated")
       ->delimiter(',')

@@ -51,6 +51,8 @@ void add_finger_dimensions(const HandModel& h, ordered_json* j) {
   (*j)["finger_length"] = h.finger_length;
   (*j)["aperture"] = h.aperture;
   (*j)["clearance"] = h.clearance;
+  (*j)["max_finger_force"] = h.max_finger_force;
+  (*j)["contact_radius"] = h.contact_radius;
 }
 
 }  // namespace
@@ -91,6 +93,14 @@ HandModel parse_hand_json(const std::string& text, const std::string& source) {
   if (const json* v = get("palm_thickness"))
     h.palm_thickness = read_double(*v, source, "palm_thickness");
   if (const json* v = get("palm_offset")) h.palm_offset = read_double(*v, source, "palm_offset");
+  if (const json* v = get("max_finger_force")) {
+    if (!v->is_number())
+      fail(source, "max_finger_force",
+           "must be a number (newtons), got " + type_of(*v) + " " + v->dump() + "; write e.g. 20");
+    h.max_finger_force = v->get<double>();
+  }
+  if (const json* v = get("contact_radius"))
+    h.contact_radius = read_double(*v, source, "contact_radius");
   validate_hand(h, source);
   return h;
 }

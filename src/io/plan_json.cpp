@@ -51,12 +51,18 @@ ordered_json settings_json(const PlanOptions& o) {
           {"top", o.top},
           {"method", to_string(o.solve.method)},
           {"interaction", to_string(o.solve.interaction)},
+          {"refine", o.refine},
+          {"lp_pyramid_sides", o.lp_pyramid_sides},
           {"weights",
            {{"concurrency", w.concurrency},
             {"axis", w.axis},
             {"friction", w.friction},
             {"force", w.force},
-            {"isotropy", w.isotropy}}}};
+            {"isotropy", w.isotropy}}},
+          {"rank_weights",
+           {{"posture", o.ranking.posture},
+            {"epsilon", o.ranking.epsilon},
+            {"force", o.ranking.force}}}};
 }
 
 ordered_json stats_json(const MeshPlan& plan) {
@@ -76,6 +82,8 @@ ordered_json stats_json(const MeshPlan& plan) {
                       {"slice_missed", st.sampler.slice_missed}}},
                     {"rejected", rejected},
                     {"solved", st.solved},
+                    {"paper_slip_free", st.paper_slip_free},
+                    {"refined", st.refined},
                     {"holding", st.holding},
                     {"returned", plan.result.grasps.size()},
                     {"threads", st.threads},
@@ -86,19 +94,27 @@ ordered_json stats_json(const MeshPlan& plan) {
                       {"reachability", st.seconds_reachability},
                       {"solve", st.seconds_solve},
                       {"scoring", st.seconds_scoring},
+                      {"refine", st.seconds_refine},
                       {"total", plan.seconds.total}}}};
-  if (!plan.found())
-    j["why_none"] = st.candidates == 0 ? "no candidate could be made on this surface"
-                                       : "every candidate was rejected (see stats.rejected)";
+  if (!plan.holds()) j["why_none"] = why_none(plan);
   return j;
 }
 
+// The force to apply: the refinement's when it found one, else the paper's.
+bool applies_optimal(const PlannedGrasp& g) { return g.applied.feasible; }
+
 ordered_json contact_json(const PlannedGrasp& g, int i, double mu) {
   const ContactForces& c = g.forces.contacts[i];
+  const bool optimal = applies_optimal(g);
+  const Eigen::Vector3d force = optimal ? g.applied.force_O[i] : c.force_O;
   return {{"position", vec_json(g.fingers[i].p_OC)},
           {"normal", vec_json(g.fingers[i].normal_O)},
           {"approach", vec_json(g.fingers[i].approach_O)},
-          {"force", vec_json(c.force_O)},
+          {"force", vec_json(force)},
+          {"normal_force", num_json(optimal ? g.applied.normal_force[i] : c.normal_force_actual)},
+          {"torsion", num_json(optimal ? g.applied.torsion[i] : 0.0)},
+          {"tan_phi", num_json(optimal ? g.applied.tan_phi[i] : c.tan_phi_actual)},
+          {"paper_force", vec_json(c.force_O)},
           {"equilibrating_force", vec_json(c.equilibrating_force_O)},
           {"interaction_force", vec_json(c.interaction_force_O)},
           {"tan_phi_predicted", num_json(c.tan_phi_predicted)},
@@ -106,18 +122,36 @@ ordered_json contact_json(const PlannedGrasp& g, int i, double mu) {
           {"mu", mu}};
 }
 
-ordered_json grasp_json(const PlannedGrasp& g, int rank, double mu) {
+ordered_json heuristic_json(const PlannedGrasp& g) {
+  return {{"posture", g.posture},
+          {"normal_concurrency_deg", num_json(g.terms.normal_concurrency_deg)},
+          {"axis_offset", num_json(g.terms.axis_offset)},
+          {"worst_friction_ratio", num_json(g.terms.worst_friction_ratio)},
+          {"max_finger_force", num_json(g.terms.max_finger_force)},
+          {"grasp_matrix_min_singular_value", num_json(g.terms.grasp_matrix_min_singular_value)}};
+}
+
+ordered_json capacity_json(const GraspAssessment& a, const PlanLoad& load) {
+  return {{"load_multiple", num_json(a.capacity)},
+          {"mass", load.from_file ? ordered_json(nullptr) : num_json(a.capacity * load.mass)}};
+}
+
+ordered_json grasp_json(const PlannedGrasp& g, int rank, const MeshPlan& plan) {
+  const GraspAssessment& a = g.assessment;
   ordered_json j;
   j["rank"] = rank;
   j["score"] = g.score;
-  j["holds"] = holds(g.terms);
+  j["holds"] = a.holds;
+  j["force_closure"] = a.force_closure;
+  j["epsilon"] = a.epsilon;
+  j["max_normal_force"] = num_json(a.max_normal_force);
+  j["capacity"] = capacity_json(a, plan.load);
+  j["forces_from"] = applies_optimal(g) ? "optimal" : "paper";
+  j["paper_max_normal_force"] =
+      g.forces.feasible ? num_json(g.forces.max_normal_force_actual()) : ordered_json(nullptr);
+  j["suboptimality"] = num_json(g.suboptimality);
   j["strategy"] = to_string(g.strategy);
-  j["heuristic"] = {
-      {"normal_concurrency_deg", num_json(g.terms.normal_concurrency_deg)},
-      {"axis_offset", num_json(g.terms.axis_offset)},
-      {"worst_friction_ratio", num_json(g.terms.worst_friction_ratio)},
-      {"max_finger_force", num_json(g.terms.max_finger_force)},
-      {"grasp_matrix_min_singular_value", num_json(g.terms.grasp_matrix_min_singular_value)}};
+  j["heuristic"] = heuristic_json(g);
   j["centroid"] = vec_json(g.forces.centroid_O);
   j["wrench_axis"] = wrench_axis_json(g.forces.axis);
   const Eigen::Quaterniond& q = g.pose.q_OH;
@@ -127,7 +161,7 @@ ordered_json grasp_json(const PlannedGrasp& g, int rank, double mu) {
       {"matrix", matrix_json(g.pose.R_OH)}};
   j["scale"] = num_json(g.forces.scale);
   ordered_json contacts = ordered_json::array();
-  for (int i = 0; i < g.n; ++i) contacts.push_back(contact_json(g, i, mu));
+  for (int i = 0; i < g.n; ++i) contacts.push_back(contact_json(g, i, plan.settings.sampler.mu));
   j["contacts"] = contacts;
   return j;
 }
@@ -144,7 +178,7 @@ ordered_json plan_json(const MeshPlan& plan) {
   ordered_json grasps = ordered_json::array();
   const auto& gs = plan.result.grasps;
   for (size_t i = 0; i < gs.size(); ++i)
-    grasps.push_back(grasp_json(gs[i], static_cast<int>(i) + 1, plan.settings.sampler.mu));
+    grasps.push_back(grasp_json(gs[i], static_cast<int>(i) + 1, plan));
   out["grasps"] = grasps;
   return out;
 }

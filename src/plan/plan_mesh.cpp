@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "grasp/common/errors.hpp"
@@ -135,6 +136,40 @@ double units_to_metres(const std::string& units) {
   if (units == "mm") return 0.001;
   if (units == "in") return 0.0254;
   throw InputError("--units: unknown unit '" + units + "'; use m, cm, mm or in");
+}
+
+std::string why_none(const MeshPlan& plan) {
+  if (plan.holds()) return "";
+  const PlanStats& st = plan.result.stats;
+  if (st.candidates == 0) return "no candidate contact set could be made on this surface";
+  if (st.refined == 0) {
+    std::string counts;
+    for (int r = 1; r < kRejectionCount; ++r)
+      if (st.rejected[r] > 0)
+        counts += (counts.empty() ? "" : ", ") + std::to_string(st.rejected[r]) + " " +
+                  to_string(static_cast<Rejection>(r));
+    if (st.infeasible > 0)
+      counts += (counts.empty() ? "" : ", ") + std::to_string(st.infeasible) + " infeasible";
+    return "every one of the " + std::to_string(st.candidates) +
+           " candidates was rejected (" + counts +
+           "); try another hand, more --candidates or other --strategies";
+  }
+  double least = kNaN;
+  for (const PlannedGrasp& g : plan.result.grasps)
+    if (g.applied.feasible && !(g.applied.max_normal_force >= least))
+      least = g.applied.max_normal_force;
+  std::ostringstream os;
+  os.precision(3);
+  if (std::isfinite(least)) {
+    os << "no returned grasp holds: the best needs " << least
+       << " N per finger, above the hand's max_finger_force of " << plan.hand.max_finger_force
+       << " N; use a stronger hand, more fingers, or a lighter load";
+  } else {
+    os << "no returned grasp can apply the load inside the friction cones of mu/safety = "
+       << plan.settings.sampler.mu / plan.settings.safety_factor << " (" << st.refined
+       << " refined); try more --candidates, more fingers, or a lower --safety";
+  }
+  return os.str();
 }
 
 MeshPlan plan_mesh(const PlanRequest& req) {

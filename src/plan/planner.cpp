@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "grasp/common/frames.hpp"
+#include "grasp/common/geometry.hpp"
 #include "grasp/common/parallel.hpp"
 #include "grasp/common/timing.hpp"
 
@@ -18,9 +19,10 @@ using Eigen::Vector3d;
 // One candidate's evaluation, written by exactly one worker.
 struct Evaluation {
   Rejection rejection{Rejection::kNone};
-  bool solved{false};
+  bool solved{false};     ///< the paper's solver found a distribution
+  bool refinable{false};  ///< the refinement may find one (solved, or soft fingers)
   PlannedGrasp grasp;
-  double t_reach{0}, t_solve{0}, t_score{0};
+  double t_reach{0}, t_solve{0}, t_score{0}, t_refine{0};
 };
 
 }  // namespace
@@ -73,7 +75,20 @@ struct EvaluationContext {
   const Vector3d& p_Ocom;
   const PlanOptions& options;
   double load_magnitude;  ///< [N], see plan_grasps
+  double torque_length;   ///< [m], half the bounding-box diagonal
 };
+
+// The heuristic's geometric terms when the paper's solver found nothing (a soft
+// pinch with a moment about its line): the axis of the load itself, no forces.
+HeuristicTerms geometric_terms(const Contact* contacts, int n, const Wrench& load) {
+  ForceDistribution geo;
+  geo.n = n;
+  geo.centroid_O.setZero();
+  for (int i = 0; i < n; ++i) geo.centroid_O += contacts[i].p_OC / n;
+  geo.axis = wrench_axis(load);
+  if (geo.axis.kind == WrenchKind::kPureCouple) geo.axis.p_OA = geo.centroid_O;
+  return heuristic_terms(contacts, n, geo);
+}
 
 // Reachability, the force solve and the score of one candidate set.
 Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext& ctx) {
@@ -105,40 +120,122 @@ Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext&
   }
   if (distinct) solve_force_distribution(contacts.data(), n, ctx.load, options.solve, &g.forces);
   ev.t_solve = seconds_since(t);
-  if (!distinct || !g.forces.feasible) return ev;
+  ev.solved = distinct && g.forces.feasible;
+  ev.refinable = ev.solved || (distinct && ctx.reach.hand().contact_radius > 0.0);
+  if (!ev.refinable) return ev;
   t = Clock::now();
   for (int i = 0; i < n; ++i) contacts[i].mu = options.sampler.mu;  // judged by the true mu
-  g.terms = heuristic_terms(contacts.data(), n, g.forces);
-  g.score = heuristic_score(g.terms, options.weights, ctx.load_magnitude);
-  ev.solved = true;
+  g.terms = ev.solved ? heuristic_terms(contacts.data(), n, g.forces)
+                      : geometric_terms(contacts.data(), n, ctx.load);
+  g.posture = posture_score(g.terms, options.weights, ctx.load_magnitude);
   ev.t_score = seconds_since(t);
   return ev;
 }
 
-// Counts the outcomes and keeps the best `top`, gathering in candidate order so
-// that the result does not depend on the schedule.
-void rank(const std::vector<Evaluation>& evals, int top, PlanResult* result) {
-  PlanStats& stats = result->stats;
-  std::vector<const PlannedGrasp*> ranked;
+// The refinement of one shortlisted grasp: forces inside the true cones, the
+// assessment and the final score.
+void refine(const EvaluationContext& ctx, Evaluation* ev) {
+  const auto t = Clock::now();
+  PlannedGrasp& g = ev->grasp;
+  const PlanOptions& options = ctx.options;
+  const HandModel& hand = ctx.reach.hand();
+  std::array<Contact, kMaxFingers> contacts;
+  for (int i = 0; i < g.n; ++i) {
+    contacts[i].p_OC = g.fingers[i].p_OC;
+    contacts[i].normal_O = g.fingers[i].normal_O;
+    contacts[i].mu = options.sampler.mu;
+  }
+  AssessOptions a;
+  a.mu = options.sampler.mu;
+  a.safety_factor = options.safety_factor;
+  a.max_finger_force = hand.max_finger_force;
+  a.contact_radius = hand.contact_radius;
+  a.lp_pyramid_sides = options.lp_pyramid_sides;
+  a.quality_pyramid_sides = options.quality_pyramid_sides;
+  a.torque_length = ctx.torque_length;
+  a.with_epsilon = false;  // for the returned grasps only: add_epsilon
+  Refinement r = assess_grasp(contacts.data(), g.n, ctx.load, ctx.p_Ocom, a);
+  g.assessment = r.assessment;
+  g.applied = std::move(r.applied);
+  if (ev->solved && g.applied.feasible && g.applied.max_normal_force > 0.0)
+    g.suboptimality = g.forces.max_normal_force_actual() / g.applied.max_normal_force;
+  g.score = ranking_score(g.assessment, g.posture, options.ranking, ctx.load_magnitude);
+  ev->t_refine = seconds_since(t);
+}
+
+// Epsilon of a returned grasp (force closure is already known), and its score.
+void add_epsilon(const EvaluationContext& ctx, PlannedGrasp* g) {
+  if (!g->assessment.force_closure) return;
+  const PlanOptions& options = ctx.options;
+  std::array<Contact, kMaxFingers> contacts;
+  for (int i = 0; i < g->n; ++i) {
+    contacts[i].p_OC = g->fingers[i].p_OC;
+    contacts[i].normal_O = g->fingers[i].normal_O;
+    contacts[i].mu = options.sampler.mu;
+  }
+  QualityOptions q;
+  q.pyramid_sides = options.quality_pyramid_sides;
+  q.torque_length = ctx.torque_length;
+  q.torsion = soft_contact_torsion(options.sampler.mu, ctx.reach.hand().contact_radius);
+  g->assessment.epsilon = grasp_quality(contacts.data(), g->n, ctx.p_Ocom, q).epsilon;
+  g->score = ranking_score(g->assessment, g->posture, options.ranking, ctx.load_magnitude);
+}
+
+// The refinable candidates, best posture first (ties: candidate order).
+std::vector<size_t> shortlist(const std::vector<Evaluation>& evals, int size) {
+  std::vector<size_t> order;
+  for (size_t c = 0; c < evals.size(); ++c)
+    if (evals[c].rejection == Rejection::kNone && evals[c].refinable) order.push_back(c);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return evals[a].grasp.posture > evals[b].grasp.posture;
+  });
+  if (order.size() > static_cast<size_t>(size)) order.resize(size);
+  std::sort(order.begin(), order.end());  // candidate order, for the ranking's ties
+  return order;
+}
+
+// Counts the outcomes of every candidate.
+void count(const std::vector<Evaluation>& evals, PlanStats* stats) {
   for (const Evaluation& ev : evals) {
-    stats.seconds_reachability += ev.t_reach;
-    stats.seconds_solve += ev.t_solve;
-    stats.seconds_scoring += ev.t_score;
+    stats->seconds_reachability += ev.t_reach;
+    stats->seconds_solve += ev.t_solve;
+    stats->seconds_scoring += ev.t_score;
     if (ev.rejection != Rejection::kNone) {
-      ++stats.rejected[static_cast<int>(ev.rejection)];
+      ++stats->rejected[static_cast<int>(ev.rejection)];
     } else if (!ev.solved) {
-      ++stats.infeasible;
+      ++stats->infeasible;
     } else {
-      ++stats.solved;
-      stats.holding += holds(ev.grasp.terms);
-      ranked.push_back(&ev.grasp);
+      ++stats->solved;
+      stats->paper_slip_free += holds(ev.grasp.terms);
     }
   }
-  std::stable_sort(ranked.begin(), ranked.end(), [](const PlannedGrasp* a, const PlannedGrasp* b) {
-    return a->score > b->score;
-  });
+}
+
+// Keeps the best `top` refined grasps that some solver could load, gathering in
+// candidate order so that the result does not depend on the schedule.
+void rank(const EvaluationContext& ctx, const std::vector<Evaluation>& evals,
+          const std::vector<size_t>& refined, int top, PlanResult* result) {
+  PlanStats& stats = result->stats;
+  std::vector<const PlannedGrasp*> ranked;
+  for (const size_t c : refined) {
+    const Evaluation& ev = evals[c];
+    ++stats.refined;
+    stats.seconds_refine += ev.t_refine;
+    stats.holding += ev.grasp.assessment.holds;
+    if (ev.solved || ev.grasp.applied.feasible) ranked.push_back(&ev.grasp);
+  }
+  const auto better = [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.score > b.score; };
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [&](const PlannedGrasp* a, const PlannedGrasp* b) { return better(*a, *b); });
   const size_t keep = std::min(ranked.size(), static_cast<size_t>(std::max(0, top)));
   for (size_t i = 0; i < keep; ++i) result->grasps.push_back(*ranked[i]);
+  // Epsilon for the returned grasps, which may reorder them within their tiers
+  // (ties keep the order above, which breaks ties by candidate index).
+  std::vector<PlannedGrasp>& grasps = result->grasps;
+  const auto t = Clock::now();
+  parallel_for(grasps.size(), ctx.options.threads, [&](size_t k) { add_epsilon(ctx, &grasps[k]); });
+  stats.seconds_refine += seconds_since(t);
+  std::stable_sort(grasps.begin(), grasps.end(), better);
 }
 
 }  // namespace
@@ -158,15 +255,20 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
   double half_diagonal = 0.0;
   for (const Vector3d& v : surface.mesh().vertices)
     half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
+  const Eigen::AlignedBox3d box = bounding_box(surface.mesh().vertices);
   const EvaluationContext ctx{
       reach, load, p_Ocom, options,
-      load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12)};
+      load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12),
+      std::max(0.5 * box.diagonal().norm(), 1e-12)};
 
   std::vector<Evaluation> evals(candidates.size());
   stats.threads = std::max(1, parallel_for(candidates.size(), options.threads, [&](size_t c) {
                              evals[c] = evaluate(candidates[c], static_cast<int>(c), ctx);
                            }));
-  rank(evals, options.top, &result);
+  count(evals, &stats);
+  const std::vector<size_t> refined = shortlist(evals, std::max(options.refine, options.top));
+  parallel_for(refined.size(), options.threads, [&](size_t k) { refine(ctx, &evals[refined[k]]); });
+  rank(ctx, evals, refined, options.top, &result);
   return result;
 }
 

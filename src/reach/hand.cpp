@@ -52,6 +52,8 @@ HandModel hand_preset(const std::string& name) {
     h.aperture = 0.15;
     h.palm_radius = 0.04;
     h.palm_offset = 0.11;
+    h.max_finger_force = 40.0;
+    h.contact_radius = 0.0;
   } else if (name == "parallel-jaw") {
     // Two jaws; the palm sits above the jaw bases (0.0065 + 0.05 < 0.065).
     h.min_fingers = 2;
@@ -61,6 +63,8 @@ HandModel hand_preset(const std::string& name) {
     h.aperture = 0.085;
     h.palm_radius = 0.03;
     h.palm_offset = 0.07;
+    h.max_finger_force = 70.0;
+    h.contact_radius = 0.005;
   } else {
     throw std::invalid_argument("unknown hand preset '" + name +
                                 "'; the presets are: " + preset_list());
@@ -88,6 +92,15 @@ void validate_hand(const HandModel& h, const std::string& source) {
   require_positive(h.palm_radius, source, "palm_radius", "0.04");
   require_positive(h.palm_thickness, source, "palm_thickness", "0.01");
   require_positive(h.palm_offset, source, "palm_offset", "0.11");
+  if (!std::isfinite(h.max_finger_force) || !(h.max_finger_force > 0.0))
+    fail(source, "max_finger_force",
+         "must be a positive finite force in newtons, got " + num(h.max_finger_force) +
+             "; use e.g. 20");
+  if (!std::isfinite(h.contact_radius) || h.contact_radius < 0.0 ||
+      h.contact_radius > h.finger_radius)
+    fail(source, "contact_radius",
+         "must be in [0, finger_radius] = [0, " + num(h.finger_radius) + "] metres, got " +
+             num(h.contact_radius) + "; use 0 for point contacts or e.g. 0.005 for soft pads");
 }
 
 const char* to_string(Rejection r) {

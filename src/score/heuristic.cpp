@@ -69,12 +69,14 @@ HeuristicTerms heuristic_terms(const Contact* contacts, int n, const ForceDistri
 // cone holds.
 bool holds(const HeuristicTerms& t) { return t.worst_friction_ratio <= 1.0 + 1e-9; }
 
-double heuristic_score(const HeuristicTerms& t, const HeuristicWeights& w, double load_magnitude) {
+double posture_score(const HeuristicTerms& t, const HeuristicWeights& w, double load_magnitude) {
   const double s_conc = std::clamp(1.0 - t.normal_concurrency_deg / 90.0, 0.0, 1.0);
   const double s_axis = 1.0 / (1.0 + t.axis_offset);
   const double s_fric = holds(t) ? std::max(0.0, 1.0 - t.worst_friction_ratio) : 0.0;
-  const double s_force =
-      load_magnitude > 0.0 ? load_magnitude / (load_magnitude + t.max_finger_force) : 1.0;
+  const double s_force = !std::isfinite(t.max_finger_force) ? 0.0
+                         : load_magnitude > 0.0
+                             ? load_magnitude / (load_magnitude + t.max_finger_force)
+                             : 1.0;
   const double s_iso = t.grasp_matrix_max_singular_value > 0.0
                            ? t.grasp_matrix_min_singular_value / t.grasp_matrix_max_singular_value
                            : 0.0;
@@ -82,6 +84,11 @@ double heuristic_score(const HeuristicTerms& t, const HeuristicWeights& w, doubl
   const double m = (w.concurrency * s_conc + w.axis * s_axis + w.friction * s_fric +
                     w.force * s_force + w.isotropy * s_iso) /
                    total;
+  return std::isfinite(m) ? m : 0.0;
+}
+
+double heuristic_score(const HeuristicTerms& t, const HeuristicWeights& w, double load_magnitude) {
+  const double m = posture_score(t, w, load_magnitude);
   return holds(t) ? 0.5 + 0.5 * m : 0.5 * m;
 }
 

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <glpk.h>
+
+#include <Eigen/Dense>
+
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
@@ -103,6 +107,60 @@ GraspQuality grasp_quality(const Contact* contacts, int n, const Eigen::Vector3d
     q.epsilon = depth;
   }
   return q;
+}
+
+namespace {
+
+// max s s.t. W lambda = 0, sum lambda = 1, lambda_j - s >= 0 (lambda >= 0, s free).
+double closure_margin(const std::vector<double>& w, int count) {
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MAX);
+  glp_add_cols(lp, count + 1);
+  for (int j = 1; j <= count; ++j) glp_set_col_bnds(lp, j, GLP_LO, 0.0, 0.0);
+  glp_set_col_bnds(lp, count + 1, GLP_FR, 0.0, 0.0);
+  glp_set_obj_coef(lp, count + 1, 1.0);
+  glp_add_rows(lp, 7 + count);
+  for (int r = 1; r <= 6; ++r) glp_set_row_bnds(lp, r, GLP_FX, 0.0, 0.0);
+  glp_set_row_bnds(lp, 7, GLP_FX, 1.0, 1.0);
+  for (int j = 1; j <= count; ++j) glp_set_row_bnds(lp, 7 + j, GLP_LO, 0.0, 0.0);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  auto add = [&](int i, int j, double a) {
+    if (std::abs(a) < 1e-13) return;
+    ia.push_back(i);
+    ja.push_back(j);
+    ar.push_back(a);
+  };
+  for (int j = 1; j <= count; ++j) {
+    for (int r = 0; r < 6; ++r) add(r + 1, j, w[static_cast<size_t>(j - 1) * 6 + r]);
+    add(7, j, 1.0);
+    add(7 + j, j, 1.0);
+    add(7 + j, count + 1, -1.0);
+  }
+  glp_load_matrix(lp, static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_ON;
+  const bool ok = glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT;
+  const double s = ok ? glp_get_obj_val(lp) : -1.0;
+  glp_delete_prob(lp);
+  return s;
+}
+
+}  // namespace
+
+bool is_force_closure(const Contact* contacts, int n, const Eigen::Vector3d& p_Oref,
+                      const QualityOptions& options) {
+  check(contacts, n, options);
+  const std::vector<double> w = primitive_wrenches(contacts, n, p_Oref, options);
+  const int count = static_cast<int>(w.size() / 6);
+  if (count < 7) return false;  // 6-D interior needs at least 7 points
+  const Eigen::Map<const Eigen::Matrix<double, 6, Eigen::Dynamic>> W(w.data(), 6, count);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(W);
+  const Eigen::VectorXd sv = svd.singularValues();
+  if (!(sv(5) > 1e-9 * sv(0))) return false;
+  return closure_margin(w, count) > 1e-9 / count;
 }
 
 }  // namespace grasp

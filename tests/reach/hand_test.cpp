@@ -31,6 +31,8 @@ void expect_same_hand(const HandModel& a, const HandModel& b, const std::string&
   EXPECT_EQ(a.palm_radius, b.palm_radius);
   EXPECT_EQ(a.palm_thickness, b.palm_thickness);
   EXPECT_EQ(a.palm_offset, b.palm_offset);
+  EXPECT_EQ(a.max_finger_force, b.max_finger_force);
+  EXPECT_EQ(a.contact_radius, b.contact_radius);
 }
 
 TEST(HandPresets, HaveTheDocumentedValues) {
@@ -44,6 +46,8 @@ TEST(HandPresets, HaveTheDocumentedValues) {
   EXPECT_EQ(t.palm_radius, 0.04);
   EXPECT_EQ(t.palm_thickness, 0.01);
   EXPECT_EQ(t.palm_offset, 0.11);
+  EXPECT_EQ(t.max_finger_force, 40.0);
+  EXPECT_EQ(t.contact_radius, 0.0);
   const HandModel p = hand_preset("parallel-jaw");
   EXPECT_EQ(p.min_fingers, 2);
   EXPECT_EQ(p.max_fingers, 2);
@@ -54,6 +58,8 @@ TEST(HandPresets, HaveTheDocumentedValues) {
   EXPECT_EQ(p.palm_radius, 0.03);
   EXPECT_EQ(p.palm_thickness, 0.01);
   EXPECT_EQ(p.palm_offset, 0.07);
+  EXPECT_EQ(p.max_finger_force, 70.0);
+  EXPECT_EQ(p.contact_radius, 0.005);
   for (const std::string& n : hand_preset_names()) {
     const HandModel h = hand_preset(n);
     EXPECT_EQ(h.name, n);
@@ -101,6 +107,8 @@ TEST(HandJson, WritesWhatItReads) {
   odd.name = "odd \"quoted\" name";
   odd.finger_radius = 0.1 + 0.2;  // not a short decimal
   odd.palm_offset = 1.0 / 3.0;
+  odd.max_finger_force = 1.0 / 7.0;
+  odd.contact_radius = 0.1 / 3.0;
   expect_same_hand(parse_hand_json(hand_to_json(odd), "odd"), odd, "odd");
 }
 
@@ -136,6 +144,10 @@ TEST(HandJson, InvalidFieldsAreNamed) {
   expect_invalid(R"({"palm_radius": -1})", "palm_radius:");
   expect_invalid(R"({"palm_thickness": 0})", "palm_thickness:");
   expect_invalid(R"({"palm_offset": -0.1})", "palm_offset:");
+  expect_invalid(R"({"max_finger_force": 0})", "max_finger_force: must be a positive");
+  expect_invalid(R"({"max_finger_force": "strong"})", "max_finger_force: must be a number");
+  expect_invalid(R"({"contact_radius": -0.001})", "contact_radius: must be in [0, finger_radius]");
+  expect_invalid(R"({"contact_radius": 0.02, "finger_radius": 0.01})", "contact_radius:");
   expect_invalid(R"({"min_fingers": 1})", "min_fingers: must be in 2..5");
   expect_invalid(R"({"min_fingers": 6, "max_fingers": 6})", "min_fingers:");
   expect_invalid(R"({"min_fingers": 3.5})", "min_fingers: must be an integer");

@@ -128,6 +128,34 @@ TEST(GraspQuality, EpsilonIsBelowTheSupportFunctionInEveryDirection) {
   EXPECT_LT(min_support, 3.0 * eps);  // random directions come within reach of the nearest facet
 }
 
+// The LP closure test against the hull's verdict, on random grasps on a sphere
+// (normals exact, some pointing anywhere), point and soft, 2 to 4 fingers.
+TEST(GraspQuality, TheClosureLpAgreesWithTheHull) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int closed = 0, open = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const int n = 2 + trial % 3;
+    std::vector<Contact> cs;
+    for (int i = 0; i < n; ++i) {
+      Vector3d p(g(rng), g(rng), g(rng));
+      p = 0.04 * p.normalized();
+      // Half the grasps with outward normals, half with a random tilt.
+      Vector3d normal = p.normalized();
+      if (trial % 2) normal = (normal + 0.8 * Vector3d(g(rng), g(rng), g(rng))).normalized();
+      cs.push_back(contact(p, normal, 0.2 + 0.6 * u(rng)));
+    }
+    const QualityOptions o = options(0.04, trial % 4 < 2 ? 0.0 : 0.003);
+    const GraspQuality q = grasp_quality(cs.data(), n, Vector3d::Zero(), o);
+    EXPECT_EQ(is_force_closure(cs.data(), n, Vector3d::Zero(), o), q.force_closure)
+        << "trial " << trial << ", epsilon " << q.epsilon;
+    (q.force_closure ? closed : open) += 1;
+  }
+  EXPECT_GT(closed, 10);  // both verdicts occur
+  EXPECT_GT(open, 10);
+}
+
 TEST(GraspQuality, RefusesContactsWithoutNormals) {
   std::vector<Contact> cs = hex_nut(0.5);
   cs[1].normal_O = Vector3d::Constant(kNaN);

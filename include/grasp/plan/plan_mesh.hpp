@@ -82,9 +82,18 @@ struct MeshPlan {
   /// Plain sentences prefixed with the mesh path: an open mesh, assimp's messages.
   std::vector<std::string> warnings;
 
-  /// Whether any grasp survived (the CLI's exit code 1 when not).
+  /// Whether any grasp was returned (it may not hold).
   bool found() const { return !result.grasps.empty(); }
+  /// Whether any returned grasp holds (the CLI's exit code 1 when not).
+  bool holds() const {
+    for (const PlannedGrasp& g : result.grasps)
+      if (g.assessment.holds) return true;
+    return false;
+  }
 };
+
+/// One sentence on why no returned grasp holds, with what to try ("" when one holds).
+std::string why_none(const MeshPlan& plan);
 
 /// Plans one mesh. The result is the same for every thread count.
 /// @throws InputError or std::invalid_argument for bad input (the mesh file, units,

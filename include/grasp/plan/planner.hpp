@@ -1,7 +1,10 @@
 #pragma once
 /// @file
-/// One mesh to ranked grasps: candidates, reachability, the force solve and the
-/// paper's posture heuristic. No I/O here.
+/// One mesh to ranked grasps: candidates, reachability, the paper's fast force
+/// solve and posture heuristic over every candidate, then a refinement of the best
+/// `refine` by posture (score/assess.hpp: forces inside the true cones, holds,
+/// capacity, force closure, epsilon) and the final ranking (score/ranking.hpp).
+/// No I/O here.
 
 #include <array>
 #include <vector>
@@ -11,7 +14,9 @@
 
 #include "grasp/reach/hand.hpp"
 #include "grasp/sample/sampler.hpp"
+#include "grasp/score/assess.hpp"
 #include "grasp/score/heuristic.hpp"
+#include "grasp/score/ranking.hpp"
 #include "grasp/solve/force_distribution.hpp"
 #include "grasp/surface/surface.hpp"
 
@@ -19,13 +24,23 @@ namespace grasp {
 
 struct PlanOptions {
   SamplerOptions sampler;
-  HeuristicWeights weights;
+  HeuristicWeights weights;  ///< the posture heuristic's terms
+  RankingWeights ranking;    ///< the final score's terms within a tier
   SolveOptions solve;
   /// The solver scales the squeeze for mu / safety_factor (the paper's "desired"
   /// friction coefficient), while slipping is judged against the true mu: a margin
   /// for normals that are not quite concurrent. 1 reproduces the paper exactly.
   double safety_factor{1.25};
-  int top{10};     ///< how many grasps to keep
+  int top{10};  ///< how many grasps to keep
+  /// How many candidates, best posture first, the refinement takes (>= 1; at
+  /// least `top` are taken). Only refined grasps are returned.
+  int refine{100};
+  /// Sides of the refinement LP's inscribed friction pyramids (>= 3).
+  int lp_pyramid_sides{16};
+  /// Sides of the pyramids of force closure and epsilon (>= 3). Epsilon's 6-D
+  /// hull is computed for the returned grasps only; it costs about 0.4 ms per
+  /// 3-finger grasp at 4 sides and 8 ms at 8 (bench BM_GraspQuality).
+  int quality_pyramid_sides{4};
   int threads{0};  ///< 0: all hardware threads
 };
 
@@ -46,23 +61,33 @@ struct PlannedGrasp {
   Strategy strategy{Strategy::kRandom};
   int n{0};
   std::array<FingerPlacement, kMaxFingers> fingers{};
-  ForceDistribution forces;
+  ForceDistribution forces;  ///< the paper's solution at mu / safety_factor
   HeuristicTerms terms;
-  double score{0.0};
+  double posture{0.0};  ///< posture_score of the terms, in [0, 1]
+  GraspAssessment assessment;
+  /// The forces to apply: the least largest normal force inside the cones of
+  /// mu / safety_factor (feasible = false when there is none).
+  OptimalSolution applied;
+  /// The paper's largest normal force over applied's; NaN unless both are feasible.
+  double suboptimality{kNaN};
+  double score{0.0};  ///< ranking_score: tier first, in [0, 1]
   HandPose pose;
 };
 
 struct PlanStats {
   int candidates{0};
   std::array<int, kRejectionCount> rejected{};  ///< by Rejection (index 0 unused)
-  int infeasible{0};                            ///< the solver found no force distribution
-  int solved{0};                                ///< reachable and solved
-  int holding{0};                               ///< solved and no finger slips or pulls
+  int infeasible{0};  ///< the paper's solver found no force distribution
+  int solved{0};      ///< reachable and solved by the paper's solver
+  int paper_slip_free{0};  ///< solved, and no finger of the paper's solution slips or pulls
+  int refined{0};          ///< assessed by the refinement
+  int holding{0};          ///< refined and holds (GraspAssessment::holds)
   SamplerStats sampler;
   double seconds_sampling{0};
   double seconds_reachability{0};  ///< summed over threads
   double seconds_solve{0};         ///< summed over threads
   double seconds_scoring{0};       ///< summed over threads
+  double seconds_refine{0};        ///< summed over threads
   int threads{1};
 };
 
@@ -75,7 +100,8 @@ struct PlanResult {
 HandPose hand_pose(const FingerPlacement* fingers, int n, const Eigen::Vector3d& p_Ocom,
                    const Wrench& load);
 
-/// Plans grasps. The result is the same for every thread count.
+/// Plans grasps with reach.hand()'s finger-force limit and contact model. The
+/// result is the same for every thread count.
 PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
                        const Eigen::Vector3d& p_Ocom, const PlanOptions& options);
 

@@ -44,20 +44,30 @@ struct HandModel {
   double palm_thickness{0.01};  ///< [m], > 0
   /// Palm disc centre = contact centroid + palm_offset * palm axis (the hand frame's z) [m], > 0.
   double palm_offset{0.09};
+  /// The largest normal (squeezing) force one finger can apply [N], > 0. A grasp
+  /// holds only if its least largest normal force is within it.
+  double max_finger_force{20.0};
+  /// Radius of the fingertip's contact patch [m], in [0, finger_radius]. Above 0 the
+  /// contacts are soft fingers: each can also resist a torque about its normal of
+  /// up to (2/3) mu contact_radius times its normal force. 0: point contacts.
+  double contact_radius{0.0};
 };
 
 /// The shipped presets (also in hands/NAME.json, same values):
 ///  - "three-finger": 3..5 fingers, r 0.008, length 0.08, aperture 0.15, palm
-///    radius 0.04, thickness 0.01, offset 0.11;
+///    radius 0.04, thickness 0.01, offset 0.11, max_finger_force 40 N, point
+///    contacts (contact_radius 0);
 ///  - "parallel-jaw": 2 fingers, r 0.006, length 0.05, aperture 0.085, palm radius
-///    0.03, thickness 0.01, offset 0.07.
+///    0.03, thickness 0.01, offset 0.07, max_finger_force 70 N, soft pads
+///    (contact_radius 0.005).
 /// Both keep clearance 0.0005. @throws std::invalid_argument for other names,
 /// listing the presets.
 HandModel hand_preset(const std::string& name);
 /// Names of the shipped presets.
 std::vector<std::string> hand_preset_names();
 /// Checks every field (positive lengths, 2 <= min_fingers <= max_fingers <= 5,
-/// 0 < clearance <= finger_radius, a non-empty name).
+/// 0 < clearance <= finger_radius, max_finger_force > 0, 0 <= contact_radius <=
+/// finger_radius, a non-empty name).
 /// @throws std::invalid_argument "SOURCE: field: what is wrong, how to fix".
 void validate_hand(const HandModel& hand, const std::string& source);
 /// Why a placement was rejected.

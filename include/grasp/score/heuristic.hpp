@@ -46,7 +46,13 @@ HeuristicTerms heuristic_terms(const Contact* contacts, int n, const ForceDistri
 /// Whether every finger holds: no finger pulls and worst_friction_ratio <= 1 (+1e-9).
 bool holds(const HeuristicTerms& t);
 
-/// The score in [0, 1]: the weighted mean m of the terms above, mapped to
+/// The weighted mean m in [0, 1] of the terms above: the paper's posture heuristic,
+/// which the planner's ranking uses within a tier (score/ranking.hpp). A term that
+/// is undefined (no feasible paper solution: a finger pulls, the force is NaN)
+/// scores 0.
+double posture_score(const HeuristicTerms& t, const HeuristicWeights& w, double load_magnitude);
+
+/// The paper-only score in [0, 1]: the weighted mean m of the terms above, mapped to
 /// 0.5 + 0.5 m for a grasp that holds and 0.5 m for one that does not, so every
 /// holding grasp ranks above every slipping one. `load_magnitude` is W [N].
 double heuristic_score(const HeuristicTerms& t, const HeuristicWeights& w, double load_magnitude);

@@ -45,4 +45,14 @@ struct GraspQuality {
 GraspQuality grasp_quality(const Contact* contacts, int n, const Eigen::Vector3d& p_Oref,
                            const QualityOptions& options);
 
+/// Force closure alone, without the hull: the primitive wrenches span the wrench
+/// space (rank 6) and some combination of them with every coefficient > 0 is zero,
+/// i.e. the origin is inside their hull. One small LP (GLPK): max s subject to
+/// sum_j lambda_j w_j = 0, sum_j lambda_j = 1, lambda_j >= s; closure when s > 1e-9 / N
+/// for N wrenches. Tens of microseconds, where the 6-D hull of grasp_quality takes
+/// milliseconds; both use the same wrenches and agree (tests/score/quality_test.cpp).
+/// torque_length matters only through round-off. @throws as grasp_quality.
+bool is_force_closure(const Contact* contacts, int n, const Eigen::Vector3d& p_Oref,
+                      const QualityOptions& options);
+
 }  // namespace grasp
