@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Our own evaluation of the planner's answers (issue 8): plans every mesh in
 # ../shared/datasets/ycb/ and meshes/ at 2, 3 and 4 fingers, checks every
-# returned grasp independently with build/grasp_check, and prints a table.
+# returned grasp independently with build/grasp_check (or $GRASP_CHECK), and
+# prints a table.
 #   bash bench/eval_grasps.sh [build] [extra plan options...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +21,7 @@ for fingers in 2 3 4; do
     "$build/grasp" plan "$m" --fingers "$fingers" --seed 7 --mu 0.5 --candidates 1000 --top 20 \
       --threads 1 "$@" -o "$out" 2>/dev/null || rc=$?
     if [ -f "$out" ]; then
-      "$build/grasp_check" "$out" >"$out.check"
+      "${GRASP_CHECK:-$build/grasp_check}" "$out" >"$out.check"
     fi
     echo "$name $fingers $rc" >>"$tmp/runs"
   done

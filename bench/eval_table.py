@@ -40,38 +40,44 @@ def main(folder):
             checks = [json.loads(l) for l in open(plan_path + ".check")]
             seconds = json.load(open(plan_path))["stats"]["seconds"]["total"]
         rows.setdefault(int(fingers), []).append((name, int(rc), checks, seconds))
-    print("| fingers | runs | exit 1 | top-1 force closure (where any returned is) | top-1 load-feasible (where any is) "
-          "| top-1 slip-free with its forces (where any returned is feasible) | reported / optimum, median (max) "
-          "| Spearman(score, epsilon) top 20, median | plan s, median |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| fingers | runs | exit 1 | top-1 holds with its forces (where any returned can) "
+          "| top-1 force closure (where any returned is) | top-1 slip-free at mu (where any is feasible) "
+          "| reported / optimum at mu/safety, median (max) "
+          "| Spearman(score, epsilon), median | Spearman(score, capacity), median "
+          "| top-1 epsilon / best returned, median | plan s, median |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for fingers in sorted(rows):
         runs = rows[fingers]
-        fc_ok = fc_n = lf_ok = lf_n = sf_ok = sf_n = 0
-        ratios, rhos, secs = [], [], []
+        h_ok = h_n = fc_ok = fc_n = sf_ok = sf_n = 0
+        ratios, rho_e, rho_c, eps_rel, secs = [], [], [], [], []
         for name, rc, checks, seconds in runs:
             if seconds is not None:
                 secs.append(seconds)
             if not checks:
                 continue
             top = checks[0]
+            if any(c.get("can_hold") for c in checks):
+                h_n += 1
+                h_ok += bool(top.get("reported_within_margin")) and bool(top["planner_holds"])
             if any(c["force_closure"] for c in checks):
                 fc_n += 1
                 fc_ok += top["force_closure"]
+                eps_rel.append(top["epsilon"] / max(c["epsilon"] for c in checks))
             if any(c["load_feasible"] for c in checks):
-                lf_n += 1
-                lf_ok += top["load_feasible"]
                 sf_n += 1
                 sf_ok += top["reported_slip_free"]
             if top["reported_slip_free"] and top["optimum_at_margin"]:
                 ratios.append(top["reported_max_normal_force"] / top["optimum_at_margin"])
-            rho = spearman([c["score"] for c in checks], [c["epsilon"] for c in checks])
-            if rho is not None:
-                rhos.append(rho)
+            scores = [c["score"] for c in checks]
+            for rhos, key in ((rho_e, "epsilon"), (rho_c, "checker_capacity")):
+                rho = spearman(scores, [c.get(key, 0.0) for c in checks])
+                if rho is not None:
+                    rhos.append(rho)
         exit1 = sum(1 for r in runs if r[1] == 1)
+        med = lambda v, f="{:.2f}": f.format(statistics.median(v)) if v else "-"
         ratio = f"{statistics.median(ratios):.2f} ({max(ratios):.2f})" if ratios else "-"
-        rho = f"{statistics.median(rhos):.2f}" if rhos else "-"
-        sec = f"{statistics.median(secs):.3f}" if secs else "-"
-        print(f"| {fingers} | {len(runs)} | {exit1} | {fc_ok}/{fc_n} | {lf_ok}/{lf_n} | {sf_ok}/{sf_n} | {ratio} | {rho} | {sec} |")
+        print(f"| {fingers} | {len(runs)} | {exit1} | {h_ok}/{h_n} | {fc_ok}/{fc_n} | {sf_ok}/{sf_n} "
+              f"| {ratio} | {med(rho_e)} | {med(rho_c)} | {med(eps_rel)} | {med(secs, '{:.3f}')} |")
 
 
 if __name__ == "__main__":

@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
   grasp::QualityOptions q;
   q.torque_length = 0.5 * (hi - lo).norm();  // the checker's own characteristic length
   const double radius = plan["hand"].value("contact_radius", 0.0);
+  const double limit = plan["hand"].value("max_finger_force", INFINITY);
   q.torsion = grasp::soft_contact_torsion(mu, radius);
   for (const json& g : plan["grasps"]) {
     std::vector<grasp::Contact> cs;
@@ -116,9 +117,8 @@ int main(int argc, char** argv) {
       k.mu = mu;
       cs.push_back(k);
       F.push_back(vec(c["force"]));
-      torsion.push_back(c.contains("torsion") && c["torsion"].is_number()
-                            ? c["torsion"].get<double>()
-                            : 0.0);
+      torsion.push_back(
+          c.contains("torsion") && c["torsion"].is_number() ? c["torsion"].get<double>() : 0.0);
     }
     const grasp::GraspQuality quality =
         grasp::grasp_quality(cs.data(), static_cast<int>(cs.size()), com, q);
@@ -139,6 +139,12 @@ int main(int argc, char** argv) {
         {"reported_worst_tan_over_mu",
          std::isfinite(rep.worst_tan_over_mu) ? json(rep.worst_tan_over_mu) : json(nullptr)},
         {"reported_slip_free", rep.residual < 1e-6 && rep.worst_tan_over_mu <= 1 + 1e-6},
+        {"reported_within_margin", rep.residual < 1e-6 &&
+                                       rep.worst_tan_over_mu <= 1 / safety + 1e-6 &&
+                                       rep.max_normal_force <= limit * (1 + 1e-6)},
+        {"can_hold", opt_margin <= limit * (1 + 1e-6)},
+        {"checker_capacity",
+         std::isfinite(opt_margin) && opt_margin > 0 ? json(limit / opt_margin) : json(0.0)},
         {"reported_max_normal_force", rep.max_normal_force}};
     std::cout << out.dump() << "\n";
   }

@@ -150,9 +150,8 @@ std::string why_none(const MeshPlan& plan) {
                   to_string(static_cast<Rejection>(r));
     if (st.infeasible > 0)
       counts += (counts.empty() ? "" : ", ") + std::to_string(st.infeasible) + " infeasible";
-    return "every one of the " + std::to_string(st.candidates) +
-           " candidates was rejected (" + counts +
-           "); try another hand, more --candidates or other --strategies";
+    return "every one of the " + std::to_string(st.candidates) + " candidates was rejected (" +
+           counts + "); try another hand, more --candidates or other --strategies";
   }
   double least = kNaN;
   for (const PlannedGrasp& g : plan.result.grasps)

@@ -224,7 +224,9 @@ void rank(const EvaluationContext& ctx, const std::vector<Evaluation>& evals,
     stats.holding += ev.grasp.assessment.holds;
     if (ev.solved || ev.grasp.applied.feasible) ranked.push_back(&ev.grasp);
   }
-  const auto better = [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.score > b.score; };
+  const auto better = [](const PlannedGrasp& a, const PlannedGrasp& b) {
+    return a.score > b.score;
+  };
   std::stable_sort(ranked.begin(), ranked.end(),
                    [&](const PlannedGrasp* a, const PlannedGrasp* b) { return better(*a, *b); });
   const size_t keep = std::min(ranked.size(), static_cast<size_t>(std::max(0, top)));
@@ -257,7 +259,10 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
     half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
   const Eigen::AlignedBox3d box = bounding_box(surface.mesh().vertices);
   const EvaluationContext ctx{
-      reach, load, p_Ocom, options,
+      reach,
+      load,
+      p_Ocom,
+      options,
       load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12),
       std::max(0.5 * box.diagonal().norm(), 1e-12)};
 

@@ -51,14 +51,18 @@ s=[g['score'] for g in d['grasps']]; assert s == sorted(s, reverse=True)
 done
 
 # The paper's example (a) from the shipped mesh: three contacts on the flats, 25 mm
-# out, centred on the axis, normals concurrent, and the paper's forces.
+# out, centred on the axis, normals concurrent, and the paper's forces. The paper's
+# grasp squeezes with 55 N, so the hand is made strong enough; the ranking uses the
+# posture heuristic alone within a tier.
+sed 's/"max_finger_force": 40/"max_finger_force": 200/' "$root/hands/three-finger.json" >"$tmp/strong.json"
 "$grasp" plan "$root/meshes/hex_nut.obj" --load "$root/examples/hex_nut_twist.json" --mu 0.25 \
   --safety 1 --weights concurrency=1,axis=1,friction=0,force=0,isotropy=0 --candidates 900 \
-  >"$tmp/nut.json" 2>/dev/null
+  --rank-weights posture=1,epsilon=0,force=0 --hand "$tmp/strong.json" >"$tmp/nut.json" 2>/dev/null
 "$py" - "$tmp/nut.json" <<'PY' && ok || bad "hex nut: not the paper's grasp"
 import json, math, sys
 g = json.load(open(sys.argv[1]))["grasps"][0]
 h = g["heuristic"]
+assert g["holds"] and g["force_closure"], g
 assert h["normal_concurrency_deg"] < 1 and h["axis_offset"] < 0.01, h
 for c in g["contacts"]:
     r = math.hypot(c["position"][0], c["position"][1])
@@ -77,8 +81,32 @@ run "load file" 0 "" plan "$root/meshes/cylinder.obj" --load "$tmp/load.json" --
 run "units mm" 0 "" plan "$root/tests/data/mesh/box_mm.obj" --units mm --candidates 50
 "$py" -c "import json; d=json.load(open('$tmp/out')); assert abs(d['mesh']['bbox']['max'][0]-0.03)<1e-9, d['mesh']['bbox']" && ok || bad "--units mm: bbox not in metres"
 # A box 1000 times too big for the hand: nothing survives, exit 1, stats say why.
-run "nothing survives" 1 "" plan "$root/meshes/box.obj" --scale 1000 --candidates 50
+run "nothing survives" 1 "50 out_of_span" plan "$root/meshes/box.obj" --scale 1000 --candidates 50
 "$py" -c "import json; d=json.load(open('$tmp/out')); assert d['grasps'] == [] and d['stats']['why_none'] and d['stats']['rejected']['out_of_span'] == 50" && ok || bad "exit 1 without a reason"
+# Grasps that the hand is too weak for: returned, none holds, exit 1 and the reason.
+sed 's/"max_finger_force": 40/"max_finger_force": 0.01/' "$root/hands/three-finger.json" >"$tmp/weak.json"
+run "too weak to hold" 1 "above the hand's max_finger_force" plan "$root/meshes/box.obj" --candidates 100 --hand "$tmp/weak.json"
+"$py" -c "
+import json; d=json.load(open('$tmp/out')); g=d['grasps']
+assert g and not any(x['holds'] for x in g) and 'max_finger_force' in d['stats']['why_none'], d['stats']
+assert all(x['capacity']['load_multiple'] < 1 for x in g)
+" && ok || bad "too weak: grasps or why_none wrong"
+# A grasp that holds needs forces inside the true cones of mu/safety and within the limit.
+"$grasp" plan "$root/meshes/mug.obj" --candidates 300 --seed 4 -o "$tmp/mug.json" 2>/dev/null
+"$py" - "$tmp/mug.json" <<'PY' && ok || bad "holding grasps: forces outside the cones or the limit"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+mu, safety, limit = d["settings"]["mu"], d["settings"]["safety_factor"], d["hand"]["max_finger_force"]
+held = [g for g in d["grasps"] if g["holds"]]
+assert held, "nothing holds on the mug"
+for g in held:
+    assert g["forces_from"] == "optimal" and g["force_closure"] and g["epsilon"] > 0
+    for c in g["contacts"]:
+        n, f = c["normal"], c["force"]
+        fn = -sum(a * b for a, b in zip(f, n))
+        ft = math.sqrt(max(sum(a * a for a in f) - fn * fn, 0))
+        assert 0 <= fn <= limit * (1 + 1e-9) and ft <= mu / safety * fn * (1 + 1e-7) + 1e-12, (fn, ft)
+PY
 
 # Same seed, same grasps, whatever the thread count.
 "$grasp" plan "$root/meshes/mug.obj" --candidates 400 --seed 9 --threads 1 >"$tmp/t1.json" 2>/dev/null
@@ -107,6 +135,8 @@ run "bad hand" 2 "three-finger" plan "$root/meshes/box.obj" --hand nosuchhand
 run "hand cannot take 2" 2 "--fingers" plan "$root/meshes/box.obj" --hand three-finger --fingers 2
 run "bad gravity" 2 "--gravity" plan "$root/meshes/box.obj" --gravity 1,2
 run "bad weights" 2 "--weights" plan "$root/meshes/box.obj" --weights axis=-1
+run "bad rank weights" 2 "--rank-weights" plan "$root/meshes/box.obj" --rank-weights epsilon=x
+run "bad refine" 2 "--refine" plan "$root/meshes/box.obj" --refine 0
 run "bad strategy" 2 "--strategies" plan "$root/meshes/box.obj" --strategies fancy
 run "bad units" 2 "--units" plan "$root/meshes/box.obj" --units furlong
 printf '{"force": [0, 0]}' >"$tmp/badload.json"

@@ -128,7 +128,9 @@ TEST(Planner, TwoFingersUseLinesThatCarryTheLoad) {
 TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
   // NOTES.md: the contacts sit 25 mm from the centre at the flats' centres, so the
   // flats are 25 mm out (the apothem) and the corners 25 / cos(30 deg) mm.
-  World w(testing::make_prism(6, 0.025 / std::cos(kPi / 6), 0.01), hand_preset("three-finger"));
+  HandModel strong = hand_preset("three-finger");
+  strong.max_finger_force = 200.0;  // the paper's grasp squeezes with 55 N
+  World w(testing::make_prism(6, 0.025 / std::cos(kPi / 6), 0.01), strong);
   Wrench twist;
   twist.force_O = Vector3d(0, 0, 10);
   twist.p_OP = Vector3d::Zero();
@@ -140,10 +142,13 @@ TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
   // (The default weights also reward friction margin, and on a hexagon they
   // prefer contacts off the flats' centres whose tilted normals resist the twist.)
   o.weights = HeuristicWeights{1.0, 1.0, 0.0, 0.0, 0.0};
+  o.ranking = RankingWeights{1.0, 0.0, 0.0};  // and it alone within the tier
   const PlanResult r = plan_grasps(*w.surface, *w.reach, twist, Vector3d::Zero(), o);
   ASSERT_FALSE(r.grasps.empty());
   const PlannedGrasp& best = r.grasps[0];
   EXPECT_TRUE(holds(best.terms)) << best.terms;
+  EXPECT_TRUE(best.assessment.holds) << best.assessment;
+  EXPECT_TRUE(best.assessment.force_closure) << best.assessment;
   EXPECT_LT(best.terms.normal_concurrency_deg, 1.0) << best.terms;
   EXPECT_LT(best.terms.axis_offset, 0.01) << best.terms;
   for (int i = 0; i < 3; ++i) {

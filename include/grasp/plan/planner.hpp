@@ -77,8 +77,8 @@ struct PlannedGrasp {
 struct PlanStats {
   int candidates{0};
   std::array<int, kRejectionCount> rejected{};  ///< by Rejection (index 0 unused)
-  int infeasible{0};  ///< the paper's solver found no force distribution
-  int solved{0};      ///< reachable and solved by the paper's solver
+  int infeasible{0};                            ///< the paper's solver found no force distribution
+  int solved{0};                                ///< reachable and solved by the paper's solver
   int paper_slip_free{0};  ///< solved, and no finger of the paper's solution slips or pulls
   int refined{0};          ///< assessed by the refinement
   int holding{0};          ///< refined and holds (GraspAssessment::holds)

@@ -15,8 +15,8 @@
 namespace grasp {
 
 struct AssessOptions {
-  double mu{0.5};             ///< the true friction coefficient, > 0
-  double safety_factor{1.0};  ///< the forces stay inside the cones of mu / safety_factor, >= 1
+  double mu{0.5};                 ///< the true friction coefficient, > 0
+  double safety_factor{1.0};      ///< the forces stay inside the cones of mu / safety_factor, >= 1
   double max_finger_force{20.0};  ///< the hand's normal-force limit per finger [N], > 0
   /// Soft-finger patch radius [m] (HandModel::contact_radius); 0 for point contacts.
   /// The torsion limit is soft_contact_torsion(mu', contact_radius) for the cone's mu'.
