@@ -69,8 +69,11 @@ def main(folder):
             if top["reported_slip_free"] and top["optimum_at_margin"]:
                 ratios.append(top["reported_max_normal_force"] / top["optimum_at_margin"])
             scores = [c["score"] for c in checks]
-            for rhos, key in ((rho_e, "epsilon"), (rho_c, "checker_capacity")):
-                rho = spearman(scores, [c.get(key, 0.0) for c in checks])
+            # Capacity ranks as 1 / optimum at mu/safety (the limit is one number per
+            # hand), so plans without a finger-force limit rank the same way.
+            inv_opt = [1 / c["optimum_at_margin"] if c["optimum_at_margin"] else 0.0 for c in checks]
+            for rhos, values in ((rho_e, [c["epsilon"] for c in checks]), (rho_c, inv_opt)):
+                rho = spearman(scores, values)
                 if rho is not None:
                     rhos.append(rho)
         exit1 = sum(1 for r in runs if r[1] == 1)

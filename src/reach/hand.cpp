@@ -115,6 +115,8 @@ const char* to_string(Rejection r) {
       return "fingers_collide";
     case Rejection::kPalmHitsObject:
       return "palm_hits_object";
+    case Rejection::kTipCutsSurface:
+      return "tip_cuts_surface";
   }
   return "unknown";
 }

@@ -35,6 +35,7 @@ struct Reachability::Impl {
   Eigen::AlignedBox3d box_O;  // of the vertices the triangles use [m]
   fcl::Capsuled finger{0.008, 0.08};
   fcl::Cylinderd palm{0.04, 0.01};
+  fcl::Sphered tip{0.008};  // the touching fingertip, shrunk by kTipTolerance
 };
 
 namespace {
@@ -91,6 +92,9 @@ double segment_distance_sq(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
 struct Finger {
   Eigen::Vector3d tip, base, axis;  // tip- and base-sphere centres, unit axis
 };
+
+/// How deep the touching fingertip may cut into the surface unnoticed [m].
+double tip_tolerance(const HandModel& h) { return 0.05 * h.clearance; }
 
 Finger place(const FingerPlacement& f, const HandModel& h) {
   const Eigen::Vector3d n = unit(f.normal_O, "normal_O");
@@ -168,6 +172,8 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
   m.finger.computeLocalAABB();
   m.palm = fcl::Cylinderd(hand.palm_radius, hand.palm_thickness);
   m.palm.computeLocalAABB();
+  m.tip = fcl::Sphered(hand.finger_radius - tip_tolerance(hand));
+  m.tip.computeLocalAABB();
 }
 
 Reachability::~Reachability() = default;
@@ -206,19 +212,26 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
   const Eigen::Vector3d palm_axis =
       h.has_palm ? unit(palm_axis_O, "palm_axis_O") : Eigen::Vector3d::UnitZ();
 
-  // (2) Each finger vs the object.
+  // (2) Each fingertip, touching its contact (centre p + r n), vs the object: in a
+  // spot too tight for it, it cuts into the surface beside the contact.
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d centre = fingers[i].p_OC + h.finger_radius * unit(fingers[i].normal_O, "normal_O");
+    if (hits(impl_->tip, pose_along(Eigen::Vector3d::UnitZ(), centre), impl_->bvhs))
+      return Rejection::kTipCutsSurface;
+  }
+  // (3) Each finger vs the object.
   for (int i = 0; i < n; ++i)
     if (hits(impl_->finger, capsule_pose(g[i], h), impl_->bvhs))
       return Rejection::kFingerHitsObject;
 
-  // (3) Finger pairs: capsules of equal radius r meet iff their axes come closer than 2r.
+  // (4) Finger pairs: capsules of equal radius r meet iff their axes come closer than 2r.
   const double d2 = 4.0 * h.finger_radius * h.finger_radius;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (segment_distance_sq(g[i].tip, g[i].base, g[j].tip, g[j].base) < d2)
         return Rejection::kFingersCollide;
 
-  // (4) Palm vs the object: the surface (FCL), else the palm wholly inside the solid.
+  // (5) Palm vs the object: the surface (FCL), else the palm wholly inside the solid.
   if (h.has_palm) {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (int i = 0; i < n; ++i) centroid += fingers[i].p_OC;

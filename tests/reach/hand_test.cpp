@@ -202,6 +202,7 @@ TEST(HandJson, RejectionNames) {
   EXPECT_STREQ(to_string(Rejection::kFingerHitsObject), "finger_hits_object");
   EXPECT_STREQ(to_string(Rejection::kFingersCollide), "fingers_collide");
   EXPECT_STREQ(to_string(Rejection::kPalmHitsObject), "palm_hits_object");
+  EXPECT_STREQ(to_string(Rejection::kTipCutsSurface), "tip_cuts_surface");
 }
 
 }  // namespace

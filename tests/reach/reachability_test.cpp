@@ -361,7 +361,7 @@ TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
   const Reachability r(m, test_hand(false));
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   std::vector<FingerPlacement> f = {on_face({0.005, 0, 0}, z, z), on_face({0.06, 0.05, 0}, z, z)};
-  EXPECT_EQ(S(check(r, f)), "finger_hits_object");  // capsule reaches x = -0.003
+  EXPECT_EQ(S(check(r, f)), "tip_cuts_surface");  // the touching tip reaches x = -0.003
   f[0].p_OC.x() = 0.0095;                           // capsule reaches x = 0.0015
   EXPECT_EQ(S(check(r, f)), "none");
   EXPECT_NEAR(clearance(r, f), 0.0005, 1e-6);  // the floor, not the wall (1.5 mm)
@@ -371,6 +371,61 @@ TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
   // Leaning away from it, still clear.
   f[0].approach_O = Eigen::Vector3d(1, 0, 1).normalized();
   EXPECT_EQ(S(check(r, f)), "none");
+}
+
+// ---------------------------------------------------------------------------
+// A V-groove whose walls meet at 120 degrees (each 30 degrees off horizontal),
+// 10 cm long in y. A fingertip of radius r touching wall A at a distance s from the
+// groove's bottom has its centre s sin 60 + r cos 60 from wall B, so it cuts into
+// B when s < r tan 30 = 4.62 mm (r = 8 mm). With the tip offset by the 0.5 mm
+// clearance the old capsule test only noticed s < 4.33 mm.
+TriangleMesh v_groove(double beta) {
+  const double W = 0.05, H = 0.03, D = 0.05;
+  const double top = W * std::tan(beta);
+  // Cross-section in x-z, counter-clockwise seen from +y... as (x, z) pairs.
+  const std::vector<std::array<double, 2>> xz = {{-W, -H}, {W, -H}, {W, top}, {0, 0}, {-W, top}};
+  TriangleMesh m;
+  for (const double y : {-D, D})
+    for (const auto& p : xz) m.vertices.emplace_back(p[0], y, p[1]);
+  const int k = 5;
+  // Caps (y = -D faces -y, y = +D faces +y), triangulated around the reflex vertex 3.
+  const std::vector<std::array<int, 3>> cap = {{0, 1, 3}, {1, 2, 3}, {0, 3, 4}};
+  for (const auto& t : cap) {
+    m.triangles.push_back({t[0], t[1], t[2]});
+    m.triangles.push_back({t[0] + k, t[2] + k, t[1] + k});
+  }
+  for (int i = 0; i < k; ++i) {
+    const int j = (i + 1) % k;
+    m.triangles.push_back({i, i + k, j + k});
+    m.triangles.push_back({i, j + k, j});
+  }
+  return m;
+}
+
+TEST(Reachability, AFingertipThatCutsIntoAGrooveIsRejected) {
+  const double beta = 30.0 * kPi / 180.0;
+  TriangleMesh m = v_groove(beta);
+  ASSERT_GT(signed_volume(m), 0.0) << "the groove block must face outward";
+  const Reachability r(m, test_hand());
+  const Eigen::Vector3d wall_dir(std::cos(beta), 0, std::sin(beta));
+  const Eigen::Vector3d normal(-std::sin(beta), 0, std::cos(beta));
+  const double limit = 0.008 * std::tan(beta);  // 4.62 mm
+  auto at = [&](double s) {
+    FingerPlacement f[2];
+    f[0].p_OC = s * wall_dir;
+    f[0].normal_O = normal;
+    f[0].approach_O = normal;
+    // A second finger on the block's far end, clear of everything.
+    f[1].p_OC = Eigen::Vector3d(0.03, 0, -0.03);
+    f[1].normal_O = Eigen::Vector3d(0, 0, -1);
+    f[1].approach_O = Eigen::Vector3d(0, 0, -1);
+    f[1].p_OC.z() = -0.03;
+    return r.check(f, 2, Eigen::Vector3d::UnitZ());
+  };
+  EXPECT_EQ(S(at(0.9 * limit)), "tip_cuts_surface");  // hidden by the clearance before
+  EXPECT_EQ(S(at(0.5 * limit)), "tip_cuts_surface");
+  EXPECT_EQ(S(at(1.1 * limit)), "none");
+  EXPECT_EQ(S(at(3.0 * limit)), "none");
 }
 
 }  // namespace

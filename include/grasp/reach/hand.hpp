@@ -77,9 +77,14 @@ enum class Rejection {
   kFingerHitsObject,  ///< a finger capsule meets the object
   kFingersCollide,    ///< two finger capsules intersect
   kPalmHitsObject,    ///< the palm disc meets the object (or lies inside it)
+  /// The fingertip sphere, touching its contact (centre p + r n), cuts into the
+  /// object elsewhere by more than 5% of the clearance: a concave spot too tight
+  /// for the fingertip, which would touch somewhere else first.
+  kTipCutsSurface,
 };
-inline constexpr int kRejectionCount = 5;
-/// "none", "out_of_span", "finger_hits_object", "fingers_collide", "palm_hits_object".
+inline constexpr int kRejectionCount = 6;
+/// "none", "out_of_span", "finger_hits_object", "fingers_collide", "palm_hits_object",
+/// "tip_cuts_surface".
 const char* to_string(Rejection r);
 
 /// One finger's placement, in the object frame.
@@ -110,8 +115,9 @@ class Reachability {
   Reachability& operator=(const Reachability&) = delete;
 
   /// The first failed check, in the order: (1) span (largest pairwise contact
-  /// distance <= aperture), (2) each finger capsule vs the object, (3) every pair of
-  /// finger capsules (exact segment distance < 2 r), (4) the palm vs the object (only
+  /// distance <= aperture), (2) each fingertip touching its contact vs the object
+  /// (kTipCutsSurface), (3) each finger capsule vs the object, (4) every pair of
+  /// finger capsules (exact segment distance < 2 r), (5) the palm vs the object (only
   /// if has_palm); kNone when the hand can take this grasp.
   /// `palm_axis_O` is the unit hand-frame z (from the contacts towards the palm); it
   /// is unused without a palm. Directions are normalized here.
