@@ -1,5 +1,5 @@
 /// @file
-/// CGAL behind grasp/surface.hpp. The only translation unit that includes CGAL.
+/// CGAL behind grasp/surface.hpp (hole filling is in hole_filling.cpp).
 ///
 /// Kernel: Exact_predicates_inexact_constructions_kernel, so the predicates the
 /// AABB traversals and the slicer decide with (orientation, do_intersect) are
@@ -289,6 +289,7 @@ MeshCheck check_and_orient(TriangleMesh* mesh) {
   const std::vector<double> signed_volume =
       component_volumes(points, soup.polys, fcc, result.components, ref);
   result.reoriented = write_back_orientation(soup, reversed, fcc, signed_volume, mesh);
+  result.outward = true;
   return result;
 }
 

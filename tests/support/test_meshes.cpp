@@ -1,6 +1,9 @@
 #include "support/test_meshes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -71,6 +74,28 @@ TriangleMesh make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
 }
 
 TriangleMesh centered_box(const Eigen::Vector3d& size) { return make_box(-0.5 * size, 0.5 * size); }
+
+TriangleMesh boxes_sharing_a_corner(const Eigen::Vector3d& lo, const Eigen::Vector3d& corner,
+                                    const Eigen::Vector3d& hi) {
+  TriangleMesh m = make_box(lo, corner);
+  const TriangleMesh b = make_box(corner, hi);
+  for (std::size_t i = 1; i < b.vertices.size(); ++i) m.vertices.push_back(b.vertices[i]);
+  for (auto t : b.triangles) {
+    for (int& i : t) i = i == 0 ? 7 : i + 7;  // b's vertex 0 is m's vertex 7
+    m.triangles.push_back(t);
+  }
+  return m;
+}
+
+TriangleMesh without_triangles(TriangleMesh mesh, std::vector<int> removed) {
+  std::sort(removed.begin(), removed.end(), std::greater<>());
+  for (const int t : removed) mesh.triangles.erase(mesh.triangles.begin() + t);
+  return mesh;
+}
+
+void flip_triangles(TriangleMesh* mesh, const std::vector<int>& flipped) {
+  for (const int t : flipped) std::swap(mesh->triangles[t][1], mesh->triangles[t][2]);
+}
 
 TriangleMesh hex_nut() { return make_prism(6, 0.025 / std::cos(kPi / 6), 0.01); }
 

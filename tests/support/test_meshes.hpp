@@ -4,6 +4,8 @@
 /// the tests and the benchmarks, so that expected values are analytic. All in
 /// metres, in the object frame O.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "grasp/mesh/mesh.hpp"
@@ -29,6 +31,20 @@ TriangleMesh uv_sphere(double radius, int slices, int stacks,
 /// i is set, y by bit 1, z by bit 2) and 12 triangles: triangles 2k and 2k + 1 form
 /// face k, in the order -x, +x, -y, +y, -z, +z.
 TriangleMesh make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+/// The boxes [lo, corner] and [corner, hi] [m], touching at the one vertex
+/// `corner`, which both use by the same index (vertex 7 of the first box): a closed
+/// mesh, every edge shared by two triangles, with a pinch vertex. Vertices 0-7 and
+/// triangles 0-11 are make_box(lo, corner); then the second box's 7 other
+/// vertices and its 12 triangles, in make_box's order.
+TriangleMesh boxes_sharing_a_corner(const Eigen::Vector3d& lo, const Eigen::Vector3d& corner,
+                                    const Eigen::Vector3d& hi);
+
+/// The mesh without the triangles whose indices are listed (vertices kept).
+TriangleMesh without_triangles(TriangleMesh mesh, std::vector<int> removed);
+
+/// Swaps two indices of each listed triangle, turning it inside out.
+void flip_triangles(TriangleMesh* mesh, const std::vector<int>& flipped);
 
 /// make_box centred on the origin with full extents `size` [m].
 TriangleMesh centered_box(const Eigen::Vector3d& size);

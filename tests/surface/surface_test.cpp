@@ -67,6 +67,7 @@ TEST(SurfaceCheck, BoxIsClosedManifoldOutward) {
   EXPECT_TRUE(c.manifold);
   EXPECT_TRUE(c.consistently_oriented);
   EXPECT_FALSE(c.reoriented);
+  EXPECT_TRUE(c.outward);
   EXPECT_EQ(c.components, 1u);
   EXPECT_EQ(box.triangles, before.triangles);
 }
@@ -111,6 +112,7 @@ TEST(SurfaceCheck, OpenBoxIsReportedAndLeftAlone) {
   EXPECT_TRUE(c.manifold);
   EXPECT_TRUE(c.consistently_oriented);
   EXPECT_FALSE(c.reoriented);
+  EXPECT_FALSE(c.outward);
   EXPECT_EQ(c.components, 1u);
   EXPECT_EQ(box.triangles, before.triangles);
   // The other queries do not crash on it either.
@@ -123,23 +125,56 @@ TEST(SurfaceCheck, OpenBoxIsReportedAndLeftAlone) {
 
 TEST(SurfaceCheck, BoxesSharingACornerAreOrientedPerComponent) {
   // Closed (every edge has two triangles) but not manifold at the shared vertex.
-  TriangleMesh m = make_box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.01, 0.02, 0.03));
-  TriangleMesh b = make_box(Eigen::Vector3d(0.01, 0.02, 0.03), Eigen::Vector3d(0.05, 0.04, 0.04));
-  flip_all(&b);
-  const int offset = static_cast<int>(m.vertices.size()) - 1;  // b's vertex 0 = m's vertex 7
-  for (std::size_t i = 1; i < b.vertices.size(); ++i) m.vertices.push_back(b.vertices[i]);
-  for (auto t : b.triangles) {
-    for (int& i : t) i = i == 0 ? 7 : i + offset;
-    m.triangles.push_back(t);
-  }
+  TriangleMesh m =
+      testing::boxes_sharing_a_corner(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.01, 0.02, 0.03),
+                                      Eigen::Vector3d(0.05, 0.04, 0.04));
+  for (std::size_t t = 12; t < m.triangles.size(); ++t)
+    std::swap(m.triangles[t][1], m.triangles[t][2]);
   const MeshCheck c = check_and_orient(&m);
   EXPECT_TRUE(c.closed);
   EXPECT_FALSE(c.manifold);
   EXPECT_TRUE(c.consistently_oriented);
   EXPECT_TRUE(c.reoriented);
+  EXPECT_TRUE(c.outward);
   EXPECT_EQ(c.components, 2u);
   EXPECT_EQ(m.vertices.size(), 15u);  // vertex positions and indices kept
   EXPECT_NEAR(mass_properties(m).volume, 0.01 * 0.02 * 0.03 + 0.04 * 0.02 * 0.01, 1e-18);
+}
+
+TEST(SurfaceCheck, PinchedBoxesWithFlippedFacesComeOutExact) {
+  // Some faces of the first box flipped, most of the second's (so that making it
+  // consistent alone would turn it inward): check_and_orient must undo every flip.
+  const Eigen::Vector3d lo(-0.02, -0.01, 0.0), corner(0.01, 0.02, 0.03), hi(0.05, 0.04, 0.07);
+  const TriangleMesh expected = testing::boxes_sharing_a_corner(lo, corner, hi);
+  TriangleMesh m = expected;
+  testing::flip_triangles(&m, {1, 4, 9, 12, 13, 14, 15, 16, 17, 18, 20});
+  const MeshCheck c = check_and_orient(&m);
+  EXPECT_TRUE(c.closed);
+  EXPECT_FALSE(c.manifold);
+  EXPECT_FALSE(c.consistently_oriented);
+  EXPECT_TRUE(c.reoriented);
+  EXPECT_TRUE(c.outward);
+  EXPECT_EQ(c.components, 2u);
+  EXPECT_EQ(m.triangles, expected.triangles);
+  const double v1 = (corner - lo).prod(), v2 = (hi - corner).prod();
+  const Eigen::Vector3d com = (v1 * 0.5 * (lo + corner) + v2 * 0.5 * (corner + hi)) / (v1 + v2);
+  const MassProperties mp = mass_properties(m);
+  EXPECT_NEAR(mp.volume, v1 + v2, 1e-12 * (v1 + v2));
+  EXPECT_LT((mp.center_of_mass_O - com).norm(), 1e-12 * 0.1) << mp.center_of_mass_O.transpose();
+}
+
+TEST(SurfaceCheck, ClosedButNonOrientableIsNotOutward) {
+  // The 6-vertex projective plane: every edge in two triangles, every vertex a
+  // disc, and no consistent orientation exists.
+  TriangleMesh m;
+  m.vertices = {{0, 0, 1}, {1, 0, 0}, {0.3, 1, 0}, {-0.8, 0.6, 0}, {-0.8, -0.6, 0}, {0.3, -1, 0.2}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}, {0, 5, 1},
+                 {1, 2, 4}, {2, 3, 5}, {3, 4, 1}, {4, 5, 2}, {5, 1, 3}};
+  const MeshCheck c = check_and_orient(&m);
+  EXPECT_TRUE(c.closed);
+  EXPECT_TRUE(c.manifold);
+  EXPECT_FALSE(c.consistently_oriented);
+  EXPECT_FALSE(c.outward);
 }
 
 TEST(SurfaceCheck, NonManifoldEdgeDoesNotCrash) {

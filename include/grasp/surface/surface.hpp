@@ -2,7 +2,8 @@
 /// @file
 /// Surface geometry of a closed triangle mesh: checks and orientation, mass
 /// properties, area-weighted sampling, ray casts, slices and distance queries.
-/// CGAL lives behind this interface, in src/surface/surface.cpp only.
+/// CGAL lives behind this interface, in src/surface/surface.cpp only (hole
+/// filling: grasp/surface/hole_filling.hpp).
 ///
 /// Normals: a triangle's normal is its unit face normal by winding,
 /// (b - a) x (c - a) / |.|, which is outward for a mesh that check_and_orient
@@ -28,6 +29,9 @@ struct MeshCheck {
   /// The input, before any flipping: no two triangles traverse an edge in the same direction.
   bool consistently_oriented{false};
   bool reoriented{false};  ///< faces were flipped so that normals point outward
+  /// The mesh now bounds a solid: closed, and every component consistently
+  /// oriented outward (false when not closed, or closed but not orientable).
+  bool outward{false};
   /// Connected components, triangles joined across edges shared by exactly two
   /// triangles (a pinch vertex or a non-manifold edge does not join).
   std::size_t components{0};
@@ -40,6 +44,7 @@ struct MeshCheck {
 /// is not closed is only reported on, never changed. Note that each component is
 /// made outward on its own, so the inner shell of a hollow solid (a cavity) also
 /// ends up facing away from its own inside, and mass_properties then adds it.
+/// A closed mesh with pinch vertices (closed but not manifold) is oriented too.
 /// @throws std::invalid_argument for a null mesh or a vertex index out of range.
 MeshCheck check_and_orient(TriangleMesh* mesh);
 
