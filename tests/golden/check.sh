@@ -88,7 +88,7 @@ for f in "$expected"/*; do
     echo "golden: missing output $name" >&2; status=1
   elif ! cmp -s "$f" "$actual/$name"; then
     echo "golden: $name differs:" >&2
-    diff -u "$f" "$actual/$name" | head -20 >&2
+    { diff -u "$f" "$actual/$name" || true; } | head -20 >&2
     status=1
   fi
 done
