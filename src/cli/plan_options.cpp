@@ -78,7 +78,8 @@ void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
       ->default_str("0,0,-9.81");
   add_triple_option(
       cmd, "--com", [&r](const Eigen::Vector3d& c) { r.com_O = c; },
-      "Centre of mass X,Y,Z [m] (needed for open meshes)");
+      "Centre of mass X,Y,Z [m] (default: the solid's; an open mesh's is estimated by "
+      "filling its holes)");
   cmd->add_option("--load", a->load,
                   "JSON wrench {force, point, couple} the fingers apply, instead of the weight");
 }

@@ -20,9 +20,10 @@ ordered_json mesh_json(const MeshInfo& m) {
           {"scale", m.scale},
           {"bbox", {{"min", vec_json(m.bbox_min_O)}, {"max", vec_json(m.bbox_max_O)}}},
           {"watertight", m.watertight},
+          {"holes_filled", m.holes_filled},
           {"reoriented", m.reoriented},
           {"components", m.components},
-          {"volume", m.watertight ? num_json(m.volume) : ordered_json(nullptr)},
+          {"volume", num_json(m.volume)},
           {"center_of_mass", vec_json(m.center_of_mass_O)},
           {"degenerate_dropped", m.degenerate_dropped}};
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "grasp/common/errors.hpp"
 #include "grasp/common/geometry.hpp"
@@ -11,6 +12,7 @@
 #include "grasp/common/timing.hpp"
 #include "grasp/io/file_hash.hpp"
 #include "grasp/mesh/mesh.hpp"
+#include "grasp/surface/hole_filling.hpp"
 #include "grasp/surface/surface.hpp"
 
 namespace grasp {
@@ -50,35 +52,79 @@ TriangleMesh load_checked(const PlanRequest& req, MeshPlan* plan) {
   const Eigen::AlignedBox3d box = bounding_box(mesh.vertices);
   info.bbox_min_O = box.min();
   info.bbox_max_O = box.max();
-  info.watertight = check.closed && check.manifold;
+  info.closed = check.closed && check.outward;
+  info.watertight = info.closed && check.manifold;
   info.reoriented = check.reoriented;
   info.components = check.components;
   info.degenerate_dropped = report.degenerate_dropped;
   return mesh;
 }
 
-// Volume and centre of mass: from the solid when it is closed, else from --com.
-void mass_properties_of(const TriangleMesh& mesh, const PlanRequest& req, MeshPlan* plan) {
+// Whether a volume is a solid's, not rounding off zero (flat or self-cancelling).
+bool encloses_volume(double volume, const MeshInfo& info) {
+  return volume > 1e-15 * std::pow((info.bbox_max_O - info.bbox_min_O).norm(), 3);
+}
+
+std::string holes_text(std::size_t n) { return std::to_string(n) + (n == 1 ? " hole" : " holes"); }
+
+// Why filled_mass_properties gave no solid, for the error message.
+std::string why_not_solid(const FilledMassProperties& f) {
+  if (f.holes_filled < f.holes)
+    return std::to_string(f.holes_filled) + " of " + holes_text(f.holes) + " filled";
+  if (!f.closed) return "the filled mesh is not closed";
+  return "the filled mesh encloses zero volume";
+}
+
+// The solid a closed mesh bounds.
+void closed_mass_properties(const TriangleMesh& mesh, const PlanRequest& req, MeshInfo* info) {
+  const MassProperties mp = mass_properties(mesh);
+  if (!encloses_volume(mp.volume, *info))
+    throw InputError(req.mesh_path +
+                     ": the mesh encloses zero volume (flat or "
+                     "self-cancelling); give a solid object");
+  info->volume = mp.volume;
+  info->center_of_mass_O = mp.center_of_mass_O;
+}
+
+// An open mesh: what --com and --mass do not give is estimated from the mesh with
+// its holes filled; the plan still uses the original surface.
+void open_mass_properties(const TriangleMesh& mesh, const PlanRequest& req, MeshPlan* plan) {
   MeshInfo& info = plan->mesh;
-  if (info.watertight) {
-    const MassProperties mp = mass_properties(mesh);
-    if (!(mp.volume > 1e-15 * std::pow((info.bbox_max_O - info.bbox_min_O).norm(), 3)))
-      throw InputError(req.mesh_path +
-                       ": the mesh encloses zero volume (flat or "
-                       "self-cancelling); give a solid object");
-    info.volume = mp.volume;
-    info.center_of_mass_O = mp.center_of_mass_O;
-  } else {
-    plan->warnings.push_back(
-        req.mesh_path +
-        ": the mesh is not closed (or not manifold); planning it as a surface, "
-        "and its mass properties come from --com and --mass");
-    if (!req.com_O && !req.load)
-      throw InputError(req.mesh_path +
-                       ": open mesh: its centre of mass is unknown; give --com X,Y,Z "
-                       "(and --mass), or a --load");
+  const std::string open = req.mesh_path + ": the mesh is not closed (or not orientable); ";
+  if (req.com_O && (req.mass || req.load)) {
+    plan->warnings.push_back(open +
+                             "planning it as a surface, its mass properties from --com and "
+                             "--mass (or --load)");
+    return;
   }
-  if (req.com_O) info.center_of_mass_O = *req.com_O;
+  const FilledMassProperties f = filled_mass_properties(mesh);
+  if (f.closed && encloses_volume(f.mass.volume, info)) {
+    info.volume = f.mass.volume;
+    info.center_of_mass_O = f.mass.center_of_mass_O;
+    info.holes_filled = f.holes_filled;
+    plan->warnings.push_back(
+        open + "its volume and centre of mass are an estimate from the solid with its " +
+        holes_text(f.holes_filled) +
+        " filled (the grasps use only the original surface); "
+        "give --com X,Y,Z and --mass KG to override");
+    return;
+  }
+  if (!req.load)
+    throw InputError(req.mesh_path + ": open mesh whose holes could not be filled to a solid (" +
+                     why_not_solid(f) +
+                     "): its centre of mass is unknown; give --com X,Y,Z and --mass, or a --load");
+  plan->warnings.push_back(open + "planning it as a surface; its centre of mass is unknown (" +
+                           why_not_solid(f) + "), give --com X,Y,Z");
+}
+
+// Volume and centre of mass: from the solid when it is closed, else from --com and
+// --mass or an estimate; --com wins.
+void mass_properties_of(const TriangleMesh& mesh, const PlanRequest& req, MeshPlan* plan) {
+  if (plan->mesh.closed)
+    closed_mass_properties(mesh, req, &plan->mesh);
+  else
+    open_mass_properties(mesh, req, plan);
+  if (req.com_O) plan->mesh.center_of_mass_O = *req.com_O;
 }
 
 // The load the fingers apply: minus the weight through the centre of mass, or --load.
@@ -92,7 +138,7 @@ PlanLoad object_load(const PlanRequest& req, const MeshInfo& info) {
   }
   if (req.mass)
     load.mass = *req.mass;
-  else if (info.watertight)
+  else if (std::isfinite(info.volume))
     load.mass = req.density * info.volume;
   else
     throw InputError(req.mesh_path +

@@ -26,7 +26,7 @@ struct PlanRequest {
   std::optional<double> mass;                  ///< [kg]; else density * volume
   double density{1000.0};                      ///< [kg/m^3] (water)
   Eigen::Vector3d gravity_O{0.0, 0.0, -9.81};  ///< [m/s^2], mesh frame
-  std::optional<Eigen::Vector3d> com_O;        ///< [m]; required for an open mesh
+  std::optional<Eigen::Vector3d> com_O;        ///< [m]; else the solid's (open: filled)
   std::optional<Wrench> load;                  ///< replaces the weight when set
   std::string load_source;                     ///< file the load came from, for the output
   /// The hand; unset: the "parallel-jaw" preset for 2 fingers, else "three-finger".
@@ -47,10 +47,19 @@ struct MeshInfo {
   Eigen::Vector3d bbox_min_O{kNaN, kNaN, kNaN};  ///< [m]
   Eigen::Vector3d bbox_max_O{kNaN, kNaN, kNaN};  ///< [m]
   bool watertight{false};                        ///< closed and manifold
-  bool reoriented{false};                        ///< the triangles were turned to face outward
+  /// Every edge has two triangles and the mesh is oriented outward: it bounds a
+  /// solid, also with pinch vertices (then not watertight).
+  bool closed{false};
+  bool reoriented{false};  ///< the triangles were turned to face outward
   int components{0};
-  double volume{kNaN};                                 ///< [m^3]; NaN for an open mesh
-  Eigen::Vector3d center_of_mass_O{kNaN, kNaN, kNaN};  ///< [m]; given by --com for an open mesh
+  /// Holes patched to estimate the mass properties of an open mesh (the plan
+  /// uses the original surface); 0 for a closed mesh or when --com and --mass
+  /// were given.
+  std::size_t holes_filled{0};
+  /// [m^3]; of the filled solid when holes_filled > 0; NaN when unknown (an open
+  /// mesh with --com and --mass, or whose holes could not be filled with --load).
+  double volume{kNaN};
+  Eigen::Vector3d center_of_mass_O{kNaN, kNaN, kNaN};  ///< [m]; --com wins
   std::size_t degenerate_dropped{0};
 };
 
@@ -79,16 +88,21 @@ struct MeshPlan {
   PlanOptions settings;  ///< as used (fingers, seed, mu, weights...)
   PlanResult result;     ///< grasps best first, and the statistics
   PlanTimings seconds;
-  /// Plain sentences prefixed with the mesh path: an open mesh, assimp's messages.
+  /// Plain sentences prefixed with the mesh path: an open mesh, estimated mass
+  /// properties, assimp's messages.
   std::vector<std::string> warnings;
 
   /// Whether any grasp survived (the CLI's exit code 1 when not).
   bool found() const { return !result.grasps.empty(); }
 };
 
-/// Plans one mesh. The result is the same for every thread count.
+/// Plans one mesh. The result is the same for every thread count. The volume and
+/// centre of mass come from the solid a closed mesh bounds; for an open mesh
+/// without --com and --mass they are estimated by filling its holes (with a
+/// warning); --com and --mass win.
 /// @throws InputError or std::invalid_argument for bad input (the mesh file, units,
-///   fingers against the hand, an open mesh without --com and --mass, a zero volume);
+///   fingers against the hand, an open mesh whose holes cannot be filled to a
+///   solid and no --com and --mass, a zero volume);
 ///   a missing or unreadable mesh file is std::invalid_argument from load_mesh too
 ///   (only hashing throws FileError so far).
 MeshPlan plan_mesh(const PlanRequest& request);
