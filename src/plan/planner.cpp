@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 
@@ -159,12 +160,11 @@ void refine(const EvaluationContext& ctx, Evaluation* ev) {
   g.applied = std::move(r.applied);
   if (ev->solved && g.applied.feasible && g.applied.max_normal_force > 0.0)
     g.suboptimality = g.forces.max_normal_force_actual() / g.applied.max_normal_force;
-  g.score = ranking_score(g.assessment, g.posture, options.ranking, ctx.load_magnitude);
   ev->t_refine = seconds_since(t);
 }
 
 // Epsilon of a returned grasp (force closure is already known), and its score.
-void add_epsilon(const EvaluationContext& ctx, PlannedGrasp* g) {
+void add_epsilon(const EvaluationContext& ctx, double force_reference, PlannedGrasp* g) {
   if (!g->assessment.force_closure) return;
   const PlanOptions& options = ctx.options;
   std::array<Contact, kMaxFingers> contacts;
@@ -178,7 +178,7 @@ void add_epsilon(const EvaluationContext& ctx, PlannedGrasp* g) {
   q.torque_length = ctx.torque_length;
   q.torsion = soft_contact_torsion(options.sampler.mu, ctx.reach.hand().contact_radius);
   g->assessment.epsilon = grasp_quality(contacts.data(), g->n, ctx.p_Ocom, q).epsilon;
-  g->score = ranking_score(g->assessment, g->posture, options.ranking, ctx.load_magnitude);
+  g->score = ranking_score(g->assessment, g->posture, options.ranking, force_reference);
 }
 
 // The refinable candidates, best posture first (ties: candidate order).
@@ -213,17 +213,24 @@ void count(const std::vector<Evaluation>& evals, PlanStats* stats) {
 
 // Keeps the best `top` refined grasps that some solver could load, gathering in
 // candidate order so that the result does not depend on the schedule.
-void rank(const EvaluationContext& ctx, const std::vector<Evaluation>& evals,
+void rank(const EvaluationContext& ctx, std::vector<Evaluation>& evals,
           const std::vector<size_t>& refined, int top, PlanResult* result) {
   PlanStats& stats = result->stats;
-  std::vector<const PlannedGrasp*> ranked;
+  std::vector<PlannedGrasp*> ranked;
   for (const size_t c : refined) {
-    const Evaluation& ev = evals[c];
+    Evaluation& ev = evals[c];
     ++stats.refined;
     stats.seconds_refine += ev.t_refine;
     stats.holding += ev.grasp.assessment.holds;
     if (ev.solved || ev.grasp.applied.feasible) ranked.push_back(&ev.grasp);
   }
+  // The least squeeze any refined grasp needs: the force term's reference.
+  double force_reference = std::numeric_limits<double>::infinity();
+  for (const size_t c : refined)
+    if (evals[c].grasp.applied.feasible)
+      force_reference = std::min(force_reference, evals[c].grasp.applied.max_normal_force);
+  for (PlannedGrasp* g : ranked)
+    g->score = ranking_score(g->assessment, g->posture, ctx.options.ranking, force_reference);
   const auto better = [](const PlannedGrasp& a, const PlannedGrasp& b) {
     return a.score > b.score;
   };
@@ -235,7 +242,8 @@ void rank(const EvaluationContext& ctx, const std::vector<Evaluation>& evals,
   // (ties keep the order above, which breaks ties by candidate index).
   std::vector<PlannedGrasp>& grasps = result->grasps;
   const auto t = Clock::now();
-  parallel_for(grasps.size(), ctx.options.threads, [&](size_t k) { add_epsilon(ctx, &grasps[k]); });
+  parallel_for(grasps.size(), ctx.options.threads,
+               [&](size_t k) { add_epsilon(ctx, force_reference, &grasps[k]); });
   stats.seconds_refine += seconds_since(t);
   std::stable_sort(grasps.begin(), grasps.end(), better);
 }

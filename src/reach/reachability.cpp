@@ -215,7 +215,8 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
   // (2) Each fingertip, touching its contact (centre p + r n), vs the object: in a
   // spot too tight for it, it cuts into the surface beside the contact.
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d centre = fingers[i].p_OC + h.finger_radius * unit(fingers[i].normal_O, "normal_O");
+    const Eigen::Vector3d centre =
+        fingers[i].p_OC + h.finger_radius * unit(fingers[i].normal_O, "normal_O");
     if (hits(impl_->tip, pose_along(Eigen::Vector3d::UnitZ(), centre), impl_->bvhs))
       return Rejection::kTipCutsSurface;
   }

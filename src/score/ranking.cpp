@@ -17,13 +17,14 @@ int tier(const GraspAssessment& a) {
 }
 
 double ranking_score(const GraspAssessment& a, double posture, const RankingWeights& w,
-                     double load_magnitude) {
+                     double force_reference) {
   constexpr double kEpsilonHalf = 0.05;  // the epsilon that scores one half
   const double s_posture = std::clamp(std::isfinite(posture) ? posture : 0.0, 0.0, 1.0);
   const double s_epsilon = a.epsilon > 0.0 ? a.epsilon / (a.epsilon + kEpsilonHalf) : 0.0;
-  const double s_force = std::isfinite(a.max_normal_force) && load_magnitude > 0.0
-                             ? load_magnitude / (load_magnitude + a.max_normal_force)
-                             : 0.0;
+  const double t = a.max_normal_force;
+  const double s_force = !std::isfinite(t) ? 0.0
+                         : t <= 0.0        ? 1.0
+                                           : std::min(1.0, force_reference / t);
   const double total = w.posture + w.epsilon + w.force;
   const double s = total > 0.0
                        ? (w.posture * s_posture + w.epsilon * s_epsilon + w.force * s_force) / total

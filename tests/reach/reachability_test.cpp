@@ -362,7 +362,7 @@ TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   std::vector<FingerPlacement> f = {on_face({0.005, 0, 0}, z, z), on_face({0.06, 0.05, 0}, z, z)};
   EXPECT_EQ(S(check(r, f)), "tip_cuts_surface");  // the touching tip reaches x = -0.003
-  f[0].p_OC.x() = 0.0095;                           // capsule reaches x = 0.0015
+  f[0].p_OC.x() = 0.0095;                         // capsule reaches x = 0.0015
   EXPECT_EQ(S(check(r, f)), "none");
   EXPECT_NEAR(clearance(r, f), 0.0005, 1e-6);  // the floor, not the wall (1.5 mm)
   // The same finger leaning towards the wall at 45 deg reaches it.

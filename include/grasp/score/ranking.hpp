@@ -30,7 +30,10 @@ std::ostream& operator<<(std::ostream& os, const GraspAssessment& a);
 struct RankingWeights {
   double posture{0.4};  ///< the paper's heuristic: the weighted mean of HeuristicWeights' terms
   double epsilon{0.3};  ///< epsilon / (epsilon + 0.05)
-  double force{0.3};    ///< W / (W + max_normal_force), W the load's magnitude [N]
+  /// t_ref / max_normal_force, t_ref the least max_normal_force among the grasps
+  /// ranked together (the planner: every refined grasp), so the grasp that needs
+  /// the least squeeze, i.e. has the largest capacity, scores 1.
+  double force{0.3};
 };
 
 /// 2 for a grasp that holds, plus 1 for force closure.
@@ -38,8 +41,8 @@ int tier(const GraspAssessment& a);
 
 /// The score in [0, 1]: (tier + s) / 4, with s the weighted mean of the terms of
 /// RankingWeights, so that sorting by score sorts by tier first. `posture` in
-/// [0, 1]; `load_magnitude` W > 0 [N].
+/// [0, 1]; `force_reference` t_ref > 0 [N] (see RankingWeights::force).
 double ranking_score(const GraspAssessment& a, double posture, const RankingWeights& w,
-                     double load_magnitude);
+                     double force_reference);
 
 }  // namespace grasp
