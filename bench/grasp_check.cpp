@@ -53,6 +53,10 @@ Reported check_reported(const std::vector<grasp::Contact>& cs, const std::vector
     scale += F[i].norm();
     const double fn = -F[i].dot(n);
     r.max_normal_force = std::max(r.max_normal_force, fn);
+    // A finger that applies (round-off of) nothing neither slips nor pulls.
+    const double tiny = 1e-12 * std::max(1.0, load.force_O.norm());
+    const bool idle = F[i].norm() <= tiny && std::abs(torsion[i]) <= tiny * length;
+    if (idle) continue;
     worst = fn > 0 ? std::max(worst, (F[i] + fn * n).norm() / fn / cs[i].mu) : INFINITY;
     if (torsion[i] != 0.0) {
       const double limit = grasp::soft_contact_torsion(cs[i].mu, radius) * fn;

@@ -105,7 +105,7 @@ for g in held:
         n, f = c["normal"], c["force"]
         fn = -sum(a * b for a, b in zip(f, n))
         ft = math.sqrt(max(sum(a * a for a in f) - fn * fn, 0))
-        assert 0 <= fn <= limit * (1 + 1e-9) and ft <= mu / safety * fn * (1 + 1e-7) + 1e-12, (fn, ft)
+        assert -1e-9 <= fn <= limit * (1 + 1e-9) and ft <= mu / safety * fn * (1 + 1e-7) + 1e-12, (fn, ft)
 PY
 
 # Same seed, same grasps, whatever the thread count.
