@@ -181,17 +181,35 @@ void add_epsilon(const EvaluationContext& ctx, double force_reference, PlannedGr
   g->score = ranking_score(g->assessment, g->posture, options.ranking, force_reference);
 }
 
-// The refinable candidates, best posture first (ties: candidate order).
-std::vector<size_t> shortlist(const std::vector<Evaluation>& evals, int size) {
+// The first `size` refinable candidates, best posture first (ties: candidate
+// order), whose fingertips fit (Reachability::check_tips, run in parallel batches
+// down that order; a misfit counts as that rejection).
+std::vector<size_t> shortlist(const EvaluationContext& ctx, std::vector<Evaluation>* evals,
+                              int size, PlanStats* stats) {
   std::vector<size_t> order;
-  for (size_t c = 0; c < evals.size(); ++c)
-    if (evals[c].rejection == Rejection::kNone && evals[c].refinable) order.push_back(c);
+  for (size_t c = 0; c < evals->size(); ++c)
+    if ((*evals)[c].rejection == Rejection::kNone && (*evals)[c].refinable) order.push_back(c);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return evals[a].grasp.posture > evals[b].grasp.posture;
+    return (*evals)[a].grasp.posture > (*evals)[b].grasp.posture;
   });
-  if (order.size() > static_cast<size_t>(size)) order.resize(size);
-  std::sort(order.begin(), order.end());  // candidate order, for the ranking's ties
-  return order;
+  std::vector<size_t> kept;
+  for (size_t begin = 0; begin < order.size() && kept.size() < static_cast<size_t>(size);) {
+    const size_t end = std::min(order.size(), begin + 2 * (size - kept.size()));
+    parallel_for(end - begin, ctx.options.threads, [&](size_t k) {
+      Evaluation& ev = (*evals)[order[begin + k]];
+      ev.rejection = ctx.reach.check_tips(ev.grasp.fingers.data(), ev.grasp.n);
+    });
+    for (size_t k = begin; k < end && kept.size() < static_cast<size_t>(size); ++k) {
+      const Evaluation& ev = (*evals)[order[k]];
+      if (ev.rejection == Rejection::kNone)
+        kept.push_back(order[k]);
+      else
+        ++stats->rejected[static_cast<int>(ev.rejection)];
+    }
+    begin = end;
+  }
+  std::sort(kept.begin(), kept.end());  // candidate order, for the ranking's ties
+  return kept;
 }
 
 // Counts the outcomes of every candidate.
@@ -279,7 +297,8 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
                              evals[c] = evaluate(candidates[c], static_cast<int>(c), ctx);
                            }));
   count(evals, &stats);
-  const std::vector<size_t> refined = shortlist(evals, std::max(options.refine, options.top));
+  const std::vector<size_t> refined =
+      shortlist(ctx, &evals, std::max(options.refine, options.top), &stats);
   parallel_for(refined.size(), options.threads, [&](size_t k) { refine(ctx, &evals[refined[k]]); });
   rank(ctx, evals, refined, options.top, &result);
   return result;

@@ -212,27 +212,19 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
   const Eigen::Vector3d palm_axis =
       h.has_palm ? unit(palm_axis_O, "palm_axis_O") : Eigen::Vector3d::UnitZ();
 
-  // (2) Each fingertip, touching its contact (centre p + r n), vs the object: in a
-  // spot too tight for it, it cuts into the surface beside the contact.
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d centre =
-        fingers[i].p_OC + h.finger_radius * unit(fingers[i].normal_O, "normal_O");
-    if (hits(impl_->tip, pose_along(Eigen::Vector3d::UnitZ(), centre), impl_->bvhs))
-      return Rejection::kTipCutsSurface;
-  }
-  // (3) Each finger vs the object.
+  // (2) Each finger vs the object.
   for (int i = 0; i < n; ++i)
     if (hits(impl_->finger, capsule_pose(g[i], h), impl_->bvhs))
       return Rejection::kFingerHitsObject;
 
-  // (4) Finger pairs: capsules of equal radius r meet iff their axes come closer than 2r.
+  // (3) Finger pairs: capsules of equal radius r meet iff their axes come closer than 2r.
   const double d2 = 4.0 * h.finger_radius * h.finger_radius;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (segment_distance_sq(g[i].tip, g[i].base, g[j].tip, g[j].base) < d2)
         return Rejection::kFingersCollide;
 
-  // (5) Palm vs the object: the surface (FCL), else the palm wholly inside the solid.
+  // (4) Palm vs the object: the surface (FCL), else the palm wholly inside the solid.
   if (h.has_palm) {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (int i = 0; i < n; ++i) centroid += fingers[i].p_OC;
@@ -242,6 +234,18 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
       return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
     if (winding_inside(m.vertices, m.triangles, m.box_O, centre)) return Rejection::kPalmHitsObject;
+  }
+  return Rejection::kNone;
+}
+
+Rejection Reachability::check_tips(const FingerPlacement* fingers, int n) const {
+  if (fingers == nullptr) throw std::invalid_argument("Reachability::check_tips: fingers is null");
+  const HandModel& h = hand_;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d centre =
+        fingers[i].p_OC + h.finger_radius * unit(fingers[i].normal_O, "normal_O");
+    if (hits(impl_->tip, pose_along(Eigen::Vector3d::UnitZ(), centre), impl_->bvhs))
+      return Rejection::kTipCutsSurface;
   }
   return Rejection::kNone;
 }

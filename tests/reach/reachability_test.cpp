@@ -361,8 +361,9 @@ TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
   const Reachability r(m, test_hand(false));
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   std::vector<FingerPlacement> f = {on_face({0.005, 0, 0}, z, z), on_face({0.06, 0.05, 0}, z, z)};
-  EXPECT_EQ(S(check(r, f)), "tip_cuts_surface");  // the touching tip reaches x = -0.003
-  f[0].p_OC.x() = 0.0095;                         // capsule reaches x = 0.0015
+  EXPECT_EQ(S(check(r, f)), "finger_hits_object");              // capsule reaches x = -0.003
+  EXPECT_EQ(S(r.check_tips(f.data(), 2)), "tip_cuts_surface");  // so does the touching tip
+  f[0].p_OC.x() = 0.0095;                                       // capsule reaches x = 0.0015
   EXPECT_EQ(S(check(r, f)), "none");
   EXPECT_NEAR(clearance(r, f), 0.0005, 1e-6);  // the floor, not the wall (1.5 mm)
   // The same finger leaning towards the wall at 45 deg reaches it.
@@ -420,7 +421,12 @@ TEST(Reachability, AFingertipThatCutsIntoAGrooveIsRejected) {
     f[1].normal_O = Eigen::Vector3d(0, 0, -1);
     f[1].approach_O = Eigen::Vector3d(0, 0, -1);
     f[1].p_OC.z() = -0.03;
-    return r.check(f, 2, Eigen::Vector3d::UnitZ());
+    // The capsule, offset by the clearance, misses what the touching tip cuts
+    // from 4.33 mm on.
+    if (s > 0.0044) {
+      EXPECT_EQ(S(r.check(f, 2, Eigen::Vector3d::UnitZ())), "none") << s;
+    }
+    return r.check_tips(f, 2);
   };
   EXPECT_EQ(S(at(0.9 * limit)), "tip_cuts_surface");  // hidden by the clearance before
   EXPECT_EQ(S(at(0.5 * limit)), "tip_cuts_surface");
