@@ -21,15 +21,16 @@ int main(int argc, char** argv) {
   request.plan.top = 3;
   try {
     const grasp::MeshPlan plan = grasp::plan_mesh(request);
-    if (!plan.found()) {
-      std::cerr << "no grasp: " << plan.result.stats.candidates << " candidates, none kept\n";
+    if (!plan.holds()) {
+      std::cerr << "no grasp holds: " << grasp::why_none(plan) << "\n";
       return 1;
     }
     const grasp::PlannedGrasp& best = plan.result.grasps[0];
-    std::cout << "mass " << plan.load.mass << " kg, best score " << best.score << "\n";
+    std::cout << "mass " << plan.load.mass << " kg, best score " << best.score << ", holds up to "
+              << best.assessment.capacity * plan.load.mass << " kg\n";
     for (int i = 0; i < best.n; ++i)
       std::cout << "  finger " << i << " at " << best.fingers[i].p_OC.transpose() << " m pushes "
-                << best.forces.contacts[i].force_O.transpose() << " N\n";
+                << best.force_to_apply(i).transpose() << " N\n";
     std::cout << grasp::plan_json(plan).dump().size() << " bytes of plan JSON\n";
   } catch (const std::invalid_argument& e) {  // grasp::InputError and grasp::FileError
     std::cerr << "error: " << e.what() << "\n";

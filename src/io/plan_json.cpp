@@ -101,19 +101,15 @@ ordered_json stats_json(const MeshPlan& plan) {
   return j;
 }
 
-// The force to apply: the refinement's when it found one, else the paper's.
-bool applies_optimal(const PlannedGrasp& g) { return g.applied.feasible; }
-
 ordered_json contact_json(const PlannedGrasp& g, int i, double mu) {
   const ContactForces& c = g.forces.contacts[i];
-  const bool optimal = applies_optimal(g);
-  const Eigen::Vector3d force = optimal ? g.applied.force_O[i] : c.force_O;
+  const bool optimal = g.applies_optimal();
   return {{"position", vec_json(g.fingers[i].p_OC)},
           {"normal", vec_json(g.fingers[i].normal_O)},
           {"approach", vec_json(g.fingers[i].approach_O)},
-          {"force", vec_json(force)},
+          {"force", vec_json(g.force_to_apply(i))},
           {"normal_force", num_json(optimal ? g.applied.normal_force[i] : c.normal_force_actual)},
-          {"torsion", num_json(optimal ? g.applied.torsion[i] : 0.0)},
+          {"torsion", num_json(g.torsion_to_apply(i))},
           {"tan_phi", num_json(optimal ? g.applied.tan_phi[i] : c.tan_phi_actual)},
           {"paper_force", vec_json(c.force_O)},
           {"equilibrating_force", vec_json(c.equilibrating_force_O)},
@@ -147,7 +143,7 @@ ordered_json grasp_json(const PlannedGrasp& g, int rank, const MeshPlan& plan) {
   j["epsilon"] = a.epsilon;
   j["max_normal_force"] = num_json(a.max_normal_force);
   j["capacity"] = capacity_json(a, plan.load);
-  j["forces_from"] = applies_optimal(g) ? "optimal" : "paper";
+  j["forces_from"] = g.applies_optimal() ? "optimal" : "paper";
   j["paper_max_normal_force"] =
       g.forces.feasible ? num_json(g.forces.max_normal_force_actual()) : ordered_json(nullptr);
   j["suboptimality"] = num_json(g.suboptimality);

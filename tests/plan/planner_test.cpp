@@ -199,5 +199,93 @@ TEST(Planner, SplitCollisionTreesDecideLikeOneThreadBuilds) {
   EXPECT_LT(hits, 300);
 }
 
+// ---------------------------------------------------------------------------
+// The refinement and the ranking.
+
+// Every returned grasp that holds comes before every one that does not, the
+// returned forces of a holding grasp are inside the cones of mu/safety and within
+// the finger-force limit, and the scores fall.
+void expect_tiers_and_forces(const PlanResult& r, const PlanOptions& o, const HandModel& hand) {
+  ASSERT_FALSE(r.grasps.empty());
+  bool seen_slipping = false;
+  for (size_t k = 0; k < r.grasps.size(); ++k) {
+    const PlannedGrasp& g = r.grasps[k];
+    if (k > 0) {
+      EXPECT_LE(g.score, r.grasps[k - 1].score);
+    }
+    if (!g.assessment.holds) seen_slipping = true;
+    EXPECT_FALSE(seen_slipping && g.assessment.holds) << "a holding grasp at rank " << k + 1;
+    if (!g.assessment.holds) continue;
+    ASSERT_TRUE(g.applies_optimal());
+    for (int i = 0; i < g.n; ++i) {
+      const Vector3d f = g.force_to_apply(i);
+      const Vector3d& n = g.fingers[i].normal_O;
+      const double fn = -f.dot(n);
+      EXPECT_GE(fn, -1e-9);
+      EXPECT_LE(fn, hand.max_finger_force * (1 + 1e-9));
+      EXPECT_LE((f + fn * n).norm(), o.sampler.mu / o.safety_factor * fn * (1 + 1e-7) + 1e-12);
+      const double gamma =
+          soft_contact_torsion(o.sampler.mu / o.safety_factor, hand.contact_radius);
+      EXPECT_LE(std::abs(g.torsion_to_apply(i)), gamma * fn * (1 + 1e-7) + 1e-12);
+    }
+  }
+  if (r.stats.holding > 0) {
+    EXPECT_TRUE(r.grasps[0].assessment.holds);
+  }
+}
+
+TEST(Planner, HoldingGraspsComeFirstWithForcesInsideTheCones) {
+  World w(testing::make_prism(32, 0.035, 0.09), hand_preset("three-finger"));
+  const PlanOptions o = options(3, 600, 2);
+  const PlanResult r =
+      plan_grasps(*w.surface, *w.reach, weight_at(0.4, Vector3d::Zero()), Vector3d::Zero(), o);
+  EXPECT_GT(r.stats.holding, 0);
+  expect_tiers_and_forces(r, o, w.hand);
+  EXPECT_TRUE(r.grasps[0].assessment.force_closure);
+}
+
+TEST(Planner, AWeakHandHoldsNothingAndSaysSoInTheAssessment) {
+  HandModel weak = hand_preset("three-finger");
+  weak.max_finger_force = 0.05;  // 5 g of squeeze for a 400 g object
+  World w(testing::make_prism(32, 0.035, 0.09), weak);
+  const PlanOptions o = options(3, 300, 2);
+  const PlanResult r =
+      plan_grasps(*w.surface, *w.reach, weight_at(0.4, Vector3d::Zero()), Vector3d::Zero(), o);
+  ASSERT_FALSE(r.grasps.empty());
+  EXPECT_EQ(r.stats.holding, 0);
+  for (const PlannedGrasp& g : r.grasps) {
+    EXPECT_FALSE(g.assessment.holds);
+    EXPECT_LT(g.assessment.capacity, 1.0);
+  }
+}
+
+// A pinch across a box whose load has a moment about the closing line: point
+// contacts cannot hold it, soft pads can.
+TEST(Planner, SoftPadsLetAPinchResistTheMomentAboutItsLine) {
+  const Vector3d com(0.0, 0.0, 0.0);
+  Wrench load = weight_at(0.2, com);
+  // A twist with a component along every pinch line a box face pair gives.
+  load.couple_O = Vector3d(0.003, 0.003, 0.003);
+  HandModel hard = hand_preset("parallel-jaw");
+  hard.contact_radius = 0.0;
+  HandModel soft = hand_preset("parallel-jaw");
+  soft.contact_radius = 0.008 * 0.75;
+  PlanOptions o = options(2, 400, 2);
+  o.sampler.strategies = {Strategy::kRandom};  // antipodal lines carry no moment about them
+  World hard_world(testing::centered_box(Vector3d(0.06, 0.04, 0.04)), hard);
+  World soft_world(testing::centered_box(Vector3d(0.06, 0.04, 0.04)), soft);
+  const PlanResult rh = plan_grasps(*hard_world.surface, *hard_world.reach, load, com, o);
+  const PlanResult rs = plan_grasps(*soft_world.surface, *soft_world.reach, load, com, o);
+  EXPECT_EQ(rh.stats.holding, 0);
+  for (const PlannedGrasp& g : rh.grasps) EXPECT_FALSE(g.assessment.force_closure);
+  ASSERT_GT(rs.stats.holding, 0);
+  expect_tiers_and_forces(rs, o, soft);
+  const PlannedGrasp& best = rs.grasps[0];
+  EXPECT_TRUE(best.assessment.force_closure);
+  double twist = 0;
+  for (int i = 0; i < 2; ++i) twist += std::abs(best.torsion_to_apply(i));
+  EXPECT_GT(twist, 0.0);  // the pads' torsion carries part of the twist
+}
+
 }  // namespace
 }  // namespace grasp

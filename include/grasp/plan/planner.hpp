@@ -72,6 +72,16 @@ struct PlannedGrasp {
   double suboptimality{kNaN};
   double score{0.0};  ///< ranking_score: tier first, in [0, 1]
   HandPose pose;
+
+  /// Whether force_to_apply is the refinement's optimum (else the paper's forces).
+  bool applies_optimal() const { return applied.feasible; }
+  /// The force finger i applies to the object [N], frame O: the refinement's
+  /// optimum when it found one, else the paper's solution.
+  Eigen::Vector3d force_to_apply(int i) const {
+    return applies_optimal() ? applied.force_O[i] : forces.contacts[i].force_O;
+  }
+  /// The torque finger i applies about its outward normal [N m] (soft fingers).
+  double torsion_to_apply(int i) const { return applies_optimal() ? applied.torsion[i] : 0.0; }
 };
 
 struct PlanStats {
