@@ -17,6 +17,7 @@ extern "C" {
 
 #include "grasp/common/frames.hpp"
 #include "grasp/common/math.hpp"
+#include "solve/glpk_thread.hpp"
 
 namespace grasp {
 namespace {
@@ -113,6 +114,7 @@ namespace {
 
 // max s s.t. W lambda = 0, sum lambda = 1, lambda_j - s >= 0 (lambda >= 0, s free).
 double closure_margin(const std::vector<double>& w, int count) {
+  detail::glpk_thread_env();
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MAX);
   glp_add_cols(lp, count + 1);

@@ -12,6 +12,7 @@
 
 #include "grasp/common/frames.hpp"
 #include "grasp/common/math.hpp"
+#include "solve/glpk_thread.hpp"
 
 namespace grasp {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 /// Owns a glp_prob and deletes it on every exit path.
 class LpGuard {
  public:
-  LpGuard() : lp_(glp_create_prob()) {}
+  LpGuard() : lp_((detail::glpk_thread_env(), glp_create_prob())) {}
   ~LpGuard() { glp_delete_prob(lp_); }
   LpGuard(const LpGuard&) = delete;
   LpGuard& operator=(const LpGuard&) = delete;
