@@ -149,7 +149,7 @@ void add_ranking_options(CLI::App* cmd, PlanArgs* a, bool with_threads) {
          [&p](const std::vector<std::string>& items) {
            p.ranking = parse_weights(ranking_terms(), items);
          },
-         "Score weights within a tier, e.g. posture=0.4,epsilon=0.3,force=0.3")
+         "Score weights within a tier, e.g. posture=0.2,epsilon=0.4,force=0.4")
       ->delimiter(',')
       ->allow_extra_args(false);
   cmd->add_option("--refine", p.refine,

@@ -28,12 +28,12 @@ std::ostream& operator<<(std::ostream& os, const GraspAssessment& a);
 
 /// Weights of the score's terms within a tier (non-negative, not all zero).
 struct RankingWeights {
-  double posture{0.4};  ///< the paper's heuristic: the weighted mean of HeuristicWeights' terms
-  double epsilon{0.3};  ///< epsilon / (epsilon + 0.05)
+  double posture{0.2};  ///< the paper's heuristic: the weighted mean of HeuristicWeights' terms
+  double epsilon{0.4};  ///< epsilon / (epsilon + 0.05)
   /// t_ref / max_normal_force, t_ref the least max_normal_force among the grasps
   /// ranked together (the planner: every refined grasp), so the grasp that needs
   /// the least squeeze, i.e. has the largest capacity, scores 1.
-  double force{0.3};
+  double force{0.4};
 };
 
 /// 2 for a grasp that holds, plus 1 for force closure.
