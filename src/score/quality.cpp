@@ -143,7 +143,7 @@ double closure_margin(const std::vector<double>& w, int count) {
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_ON;
+  parm.presolve = GLP_OFF;
   const bool ok = glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT;
   const double s = ok ? glp_get_obj_val(lp) : -1.0;
   glp_delete_prob(lp);
