@@ -75,7 +75,7 @@ double origin_depth(std::vector<double>* points) {
   qhT* qh = &qh_storage;
   std::FILE* quiet = std::fopen("/dev/null", "w");
   qh_zero(qh, quiet);
-  char flags[] = "qhull Qt Pp";
+  char flags[] = "qhull Pp";
   const int count = static_cast<int>(points->size() / 6);
   const int status = qh_new_qhull(qh, 6, count, points->data(), False, flags, nullptr, quiet);
   double depth = -1.0;
