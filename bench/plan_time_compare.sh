@@ -32,9 +32,11 @@ for line in open(sys.argv[1]):
     which, fingers, mesh, s = line.split()
     t[(which, fingers, mesh)].append(float(s))
 ratios = collections.defaultdict(list)
-for (which, fingers, mesh), v in t.items():
+for (which, fingers, mesh), v in sorted(t.items()):
     if which == "new":
-        ratios[fingers].append(statistics.median(v) / statistics.median(t[("old", fingers, mesh)]))
+        old = statistics.median(t[("old", fingers, mesh)])
+        ratios[fingers].append(statistics.median(v) / old)
+        print(f"{fingers} {mesh:24s} old {old:.3f} s, new {statistics.median(v):.3f} s, ratio {ratios[fingers][-1]:.3f}")
 for f in sorted(ratios):
     r = ratios[f]
     print(f"{f} fingers: new/old plan time per object, median {statistics.median(r):.3f}, max {max(r):.3f} ({len(r)} objects)")
