@@ -71,6 +71,7 @@ namespace {
 
 // What every candidate's evaluation reads.
 struct EvaluationContext {
+  const Surface& surface;
   const Reachability& reach;
   const Wrench& load;
   const Vector3d& p_Ocom;
@@ -182,32 +183,35 @@ void add_epsilon(const EvaluationContext& ctx, double force_reference, PlannedGr
 }
 
 // The first `size` refinable candidates, best posture first (ties: candidate
-// order), whose fingertips fit (Reachability::check_tips, run in parallel batches
-// down that order; a misfit counts as that rejection).
+// order), whose fingertips fit (check_tips, run in parallel batches down that
+// order; a misfit counts as that rejection). The tip check runs on these only:
+// over every candidate it would add about a tenth to the plan time.
 std::vector<size_t> shortlist(const EvaluationContext& ctx, std::vector<Evaluation>* evals,
                               int size, PlanStats* stats) {
+  std::vector<Evaluation>& ev = *evals;
   std::vector<size_t> order;
-  for (size_t c = 0; c < evals->size(); ++c)
-    if ((*evals)[c].rejection == Rejection::kNone && (*evals)[c].refinable) order.push_back(c);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return (*evals)[a].grasp.posture > (*evals)[b].grasp.posture;
-  });
+  for (size_t c = 0; c < ev.size(); ++c)
+    if (ev[c].rejection == Rejection::kNone && ev[c].refinable) order.push_back(c);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return ev[a].grasp.posture > ev[b].grasp.posture; });
   std::vector<size_t> kept;
+  const auto t = Clock::now();
   for (size_t begin = 0; begin < order.size() && kept.size() < static_cast<size_t>(size);) {
-    const size_t end = std::min(order.size(), begin + 2 * (size - kept.size()));
+    const size_t end = std::min(order.size(), begin + (size - kept.size()) + 16);
     parallel_for(end - begin, ctx.options.threads, [&](size_t k) {
-      Evaluation& ev = (*evals)[order[begin + k]];
-      ev.rejection = ctx.reach.check_tips(ev.grasp.fingers.data(), ev.grasp.n);
+      PlannedGrasp& g = ev[order[begin + k]].grasp;
+      ev[order[begin + k]].rejection =
+          check_tips(ctx.surface, ctx.reach.hand(), g.fingers.data(), g.n);
     });
     for (size_t k = begin; k < end && kept.size() < static_cast<size_t>(size); ++k) {
-      const Evaluation& ev = (*evals)[order[k]];
-      if (ev.rejection == Rejection::kNone)
+      if (ev[order[k]].rejection == Rejection::kNone)
         kept.push_back(order[k]);
       else
-        ++stats->rejected[static_cast<int>(ev.rejection)];
+        ++stats->rejected[static_cast<int>(ev[order[k]].rejection)];
     }
     begin = end;
   }
+  stats->seconds_reachability += seconds_since(t);
   std::sort(kept.begin(), kept.end());  // candidate order, for the ranking's ties
   return kept;
 }
@@ -285,6 +289,7 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
     half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
   const Eigen::AlignedBox3d box = bounding_box(surface.mesh().vertices);
   const EvaluationContext ctx{
+      surface,
       reach,
       load,
       p_Ocom,

@@ -35,7 +35,6 @@ struct Reachability::Impl {
   Eigen::AlignedBox3d box_O;  // of the vertices the triangles use [m]
   fcl::Capsuled finger{0.008, 0.08};
   fcl::Cylinderd palm{0.04, 0.01};
-  fcl::Sphered tip{0.008};  // the touching fingertip, shrunk by kTipTolerance
 };
 
 namespace {
@@ -92,9 +91,6 @@ double segment_distance_sq(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
 struct Finger {
   Eigen::Vector3d tip, base, axis;  // tip- and base-sphere centres, unit axis
 };
-
-/// How deep the touching fingertip may cut into the surface unnoticed [m].
-double tip_tolerance(const HandModel& h) { return 0.05 * h.clearance; }
 
 Finger place(const FingerPlacement& f, const HandModel& h) {
   const Eigen::Vector3d n = unit(f.normal_O, "normal_O");
@@ -172,8 +168,6 @@ Reachability::Reachability(const TriangleMesh& mesh, const HandModel& hand, int 
   m.finger.computeLocalAABB();
   m.palm = fcl::Cylinderd(hand.palm_radius, hand.palm_thickness);
   m.palm.computeLocalAABB();
-  m.tip = fcl::Sphered(hand.finger_radius - tip_tolerance(hand));
-  m.tip.computeLocalAABB();
 }
 
 Reachability::~Reachability() = default;
@@ -234,18 +228,6 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
       return Rejection::kPalmHitsObject;
     const Impl& m = *impl_;
     if (winding_inside(m.vertices, m.triangles, m.box_O, centre)) return Rejection::kPalmHitsObject;
-  }
-  return Rejection::kNone;
-}
-
-Rejection Reachability::check_tips(const FingerPlacement* fingers, int n) const {
-  if (fingers == nullptr) throw std::invalid_argument("Reachability::check_tips: fingers is null");
-  const HandModel& h = hand_;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d centre =
-        fingers[i].p_OC + h.finger_radius * unit(fingers[i].normal_O, "normal_O");
-    if (hits(impl_->tip, pose_along(Eigen::Vector3d::UnitZ(), centre), impl_->bvhs))
-      return Rejection::kTipCutsSurface;
   }
   return Rejection::kNone;
 }

@@ -361,9 +361,10 @@ TEST(ReachabilityCorner, FingerNearTheWallHitsItAndOneFartherOutIsClear) {
   const Reachability r(m, test_hand(false));
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   std::vector<FingerPlacement> f = {on_face({0.005, 0, 0}, z, z), on_face({0.06, 0.05, 0}, z, z)};
-  EXPECT_EQ(S(check(r, f)), "finger_hits_object");              // capsule reaches x = -0.003
-  EXPECT_EQ(S(r.check_tips(f.data(), 2)), "tip_cuts_surface");  // so does the touching tip
-  f[0].p_OC.x() = 0.0095;                                       // capsule reaches x = 0.0015
+  EXPECT_EQ(S(check(r, f)), "finger_hits_object");  // capsule reaches x = -0.003
+  const Surface surface(m);
+  EXPECT_EQ(S(check_tips(surface, r.hand(), f.data(), 2)), "tip_cuts_surface");  // so does the tip
+  f[0].p_OC.x() = 0.0095;  // capsule reaches x = 0.0015
   EXPECT_EQ(S(check(r, f)), "none");
   EXPECT_NEAR(clearance(r, f), 0.0005, 1e-6);  // the floor, not the wall (1.5 mm)
   // The same finger leaning towards the wall at 45 deg reaches it.
@@ -408,6 +409,7 @@ TEST(Reachability, AFingertipThatCutsIntoAGrooveIsRejected) {
   TriangleMesh m = v_groove(beta);
   ASSERT_GT(signed_volume(m), 0.0) << "the groove block must face outward";
   const Reachability r(m, test_hand());
+  const Surface surface(m);
   const Eigen::Vector3d wall_dir(std::cos(beta), 0, std::sin(beta));
   const Eigen::Vector3d normal(-std::sin(beta), 0, std::cos(beta));
   const double limit = 0.008 * std::tan(beta);  // 4.62 mm
@@ -426,7 +428,7 @@ TEST(Reachability, AFingertipThatCutsIntoAGrooveIsRejected) {
     if (s > 0.0044) {
       EXPECT_EQ(S(r.check(f, 2, Eigen::Vector3d::UnitZ())), "none") << s;
     }
-    return r.check_tips(f, 2);
+    return check_tips(surface, r.hand(), f, 2);
   };
   EXPECT_EQ(S(at(0.9 * limit)), "tip_cuts_surface");  // hidden by the clearance before
   EXPECT_EQ(S(at(0.5 * limit)), "tip_cuts_surface");

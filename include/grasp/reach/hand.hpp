@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "grasp/mesh/mesh.hpp"
+#include "grasp/surface/surface.hpp"
 
 namespace grasp {
 
@@ -117,18 +118,13 @@ class Reachability {
   /// The first failed check, in the order: (1) span (largest pairwise contact
   /// distance <= aperture), (2) each finger capsule vs the object, (3) every pair of
   /// finger capsules (exact segment distance < 2 r), (4) the palm vs the object (only
-  /// if has_palm); kNone when the hand can take this grasp. check_tips is the
-  /// fifth check, separate because it costs as much as the others together.
+  /// if has_palm); kNone when the hand can take this grasp. check_tips (below) is
+  /// the fifth check.
   /// `palm_axis_O` is the unit hand-frame z (from the contacts towards the palm); it
   /// is unused without a palm. Directions are normalized here.
   /// @throws std::invalid_argument if n is outside [min_fingers, max_fingers],
   ///   fingers is null, or a direction is zero or non-finite.
   Rejection check(const FingerPlacement* fingers, int n, const Eigen::Vector3d& palm_axis_O) const;
-
-  /// kTipCutsSurface when a fingertip sphere placed touching its contact (centre
-  /// p + r n, radius r less 5 % of the clearance) meets the object, else kNone.
-  /// @throws std::invalid_argument for a null `fingers` or a zero normal.
-  Rejection check_tips(const FingerPlacement* fingers, int n) const;
 
   /// Smallest distance from any finger capsule (tip sphere included, placed as in
   /// check()) to the object mesh [m]; 0 when one touches or penetrates, never
@@ -143,5 +139,13 @@ class Reachability {
   std::unique_ptr<Impl> impl_;
   HandModel hand_;
 };
+
+/// The fifth check: kTipCutsSurface when some fingertip sphere placed touching its
+/// contact (centre c = p + r n) comes closer to the surface than r less 5 % of the
+/// clearance, i.e. cuts into the object beside its contact; else kNone. One
+/// closest-point query per finger on the surface's AABB tree (microseconds).
+/// @throws std::invalid_argument for a null `fingers` or a zero or non-finite normal.
+Rejection check_tips(const Surface& surface, const HandModel& hand, const FingerPlacement* fingers,
+                     int n);
 
 }  // namespace grasp
