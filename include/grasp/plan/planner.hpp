@@ -38,8 +38,8 @@ struct PlanOptions {
   /// Sides of the refinement LP's inscribed friction pyramids (>= 3).
   int lp_pyramid_sides{16};
   /// Sides of the pyramids of force closure and epsilon (>= 3). Epsilon's 6-D
-  /// hull is computed for the returned grasps only; it costs about 0.4 ms per
-  /// 3-finger grasp at 4 sides and 8 ms at 8 (bench BM_GraspQuality).
+  /// hull is computed for the returned grasps only; it costs about 0.2 ms per
+  /// 3-finger point-contact grasp at 4 sides and several ms at 8 (BM_GraspQuality).
   int quality_pyramid_sides{4};
   int threads{0};  ///< 0: all hardware threads
 };
