@@ -19,7 +19,7 @@ Eigen::Vector3d parse_triple(const std::string& text, const std::string& option)
   std::string item;
   int k = 0;
   while (std::getline(ss, item, ',')) {
-    if (k >= 3) break;
+    if (k >= 3) throw std::invalid_argument(not_triple);
     try {
       size_t used = 0;
       v(k) = std::stod(item, &used);

@@ -1,6 +1,7 @@
 #include "cli/plan_options.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -86,17 +87,39 @@ Weights parse_weights(const WeightTerms<Weights>& t, const std::vector<std::stri
   return w;
 }
 
+std::string format_number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// v when it is a positive finite number. @throws std::invalid_argument naming the
+// option, the value and what it should be.
+double positive(double v, const char* option, const char* what) {
+  if (!(std::isfinite(v) && v > 0))
+    throw std::invalid_argument(std::string(option) + ": must be a positive finite number (" +
+                                what + "), got " + format_number(v));
+  return v;
+}
+
 void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
   PlanRequest& r = a->request;
   cmd->add_option("--units", r.units, "Units of the mesh file: m, cm, mm or in")
       ->check(CLI::IsMember({"m", "cm", "mm", "in"}))
       ->default_str("m");
-  cmd->add_option("--scale", a->scale, "Metres per mesh unit (overrides --units)");
+  cmd->add_option_function<double>(
+      "--scale",
+      [&r](double v) { r.scale = positive(v, "--scale", "metres per file unit, e.g. 0.001"); },
+      "Metres per mesh unit (overrides --units)");
   cmd->add_option("--max-triangles", r.max_triangles, "Refuse meshes with more triangles")
       ->default_str("5000000");
-  cmd->add_option("--mass", a->mass, "Object mass [kg] (default: density x volume)");
-  cmd->add_option("--density", r.density, "Density [kg/m^3] when --mass is not given")
-      ->check(CLI::PositiveNumber)
+  cmd->add_option_function<double>(
+      "--mass", [&r](double v) { r.mass = positive(v, "--mass", "kilograms, e.g. 0.35"); },
+      "Object mass [kg] (default: density x volume)");
+  cmd->add_option_function<double>(
+         "--density",
+         [&r](double v) { r.density = positive(v, "--density", "kg/m^3, e.g. 1000 for water"); },
+         "Density [kg/m^3] when --mass is not given")
       ->default_str("1000");
   add_triple_option(
       cmd, "--gravity", [&r](const Eigen::Vector3d& g) { r.gravity_O = g; },
@@ -182,14 +205,6 @@ void add_plan_options(CLI::App* cmd, PlanArgs* args, bool with_threads) {
 
 PlanRequest build_request(const PlanArgs& args) {
   PlanRequest req = args.request;
-  if (args.mass >= 0) {
-    if (!(args.mass > 0)) throw std::invalid_argument("--mass: must be > 0");
-    req.mass = args.mass;
-  }
-  if (args.scale >= 0) {
-    if (!(args.scale > 0)) throw std::invalid_argument("--scale: must be > 0");
-    req.scale = args.scale;
-  }
   if (!args.load.empty()) {
     req.load = read_load_file(args.load);
     req.load_source = args.load;

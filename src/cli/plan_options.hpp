@@ -13,8 +13,6 @@ namespace grasp::cli {
 // or a check after parsing.
 struct PlanArgs {
   PlanRequest request;  // mesh_path is left to the subcommand
-  double mass{-1};      // [kg]; < 0: not given
-  double scale{-1};     // metres per unit; < 0: not given
   std::string load;     // --load file
   std::string hand;     // --hand preset or file
 };

@@ -134,6 +134,13 @@ run "bad fingers" 2 "--fingers" plan "$root/meshes/box.obj" --fingers 7
 run "bad hand" 2 "three-finger" plan "$root/meshes/box.obj" --hand nosuchhand
 run "hand cannot take 2" 2 "--fingers" plan "$root/meshes/box.obj" --hand three-finger --fingers 2
 run "bad gravity" 2 "--gravity" plan "$root/meshes/box.obj" --gravity 1,2
+run "gravity with four values" 2 "--gravity" plan "$root/meshes/box.obj" --gravity 0,0,-9.81,5
+run "com with four values" 2 "--com" plan "$root/meshes/box.obj" --com 0,0,0,1
+run "negative mass" 2 "--mass" plan "$root/meshes/box.obj" --mass -2
+run "nan mass" 2 "--mass" plan "$root/meshes/box.obj" --mass nan
+run "zero scale" 2 "--scale" plan "$root/meshes/box.obj" --scale 0
+run "negative scale" 2 "--scale" plan "$root/meshes/box.obj" --scale -0.001
+run "nan density" 2 "--density" plan "$root/meshes/box.obj" --density nan
 run "bad weights" 2 "--weights" plan "$root/meshes/box.obj" --weights axis=-1
 run "bad rank weights" 2 "--rank-weights" plan "$root/meshes/box.obj" --rank-weights epsilon=x
 run "bad refine" 2 "--refine" plan "$root/meshes/box.obj" --refine 0
