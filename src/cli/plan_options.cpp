@@ -142,12 +142,19 @@ void add_sampling_options(CLI::App* cmd, PlanArgs* a) {
       ->check(CLI::Range(1, 10'000'000))
       ->default_str("1000");
   cmd->add_option("--seed", p.sampler.seed, "Random seed")->default_str("0");
-  cmd->add_option("--mu", p.sampler.mu, "Friction coefficient at every fingertip")
-      ->check(CLI::PositiveNumber)
+  cmd->add_option_function<double>(
+         "--mu", [&p](double v) { p.sampler.mu = positive(v, "--mu", "e.g. 0.5"); },
+         "Friction coefficient at every fingertip")
       ->default_str("0.5");
-  cmd->add_option("--safety", p.safety_factor,
-                  "Squeeze for mu/SAFETY, judge slip against mu (1 = the paper exactly)")
-      ->check(CLI::Range(1.0, 100.0))
+  cmd->add_option_function<double>(
+         "--safety",
+         [&p](double v) {
+           if (!(v >= 1.0 && v <= 100.0))
+             throw std::invalid_argument(
+                 "--safety: must be in [1, 100] (1 = the paper exactly), got " + format_number(v));
+           p.safety_factor = v;
+         },
+         "Squeeze for mu/SAFETY, judge slip against mu (1 = the paper exactly)")
       ->default_str("1.25");
   cmd->add_option("--hand", a->hand,
                   "Hand preset (three-finger, parallel-jaw) or JSON file; default by --fingers");
