@@ -134,6 +134,17 @@ Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext&
   return ev;
 }
 
+// The grasp's contacts with friction coefficient mu.
+std::array<Contact, kMaxFingers> contacts_of(const PlannedGrasp& g, double mu) {
+  std::array<Contact, kMaxFingers> contacts;
+  for (int i = 0; i < g.n; ++i) {
+    contacts[i].p_OC = g.fingers[i].p_OC;
+    contacts[i].normal_O = g.fingers[i].normal_O;
+    contacts[i].mu = mu;
+  }
+  return contacts;
+}
+
 // The refinement of one shortlisted grasp: forces inside the true cones, the
 // assessment and the final score.
 void refine(const EvaluationContext& ctx, Evaluation* ev) {
@@ -141,12 +152,7 @@ void refine(const EvaluationContext& ctx, Evaluation* ev) {
   PlannedGrasp& g = ev->grasp;
   const PlanOptions& options = ctx.options;
   const HandModel& hand = ctx.reach.hand();
-  std::array<Contact, kMaxFingers> contacts;
-  for (int i = 0; i < g.n; ++i) {
-    contacts[i].p_OC = g.fingers[i].p_OC;
-    contacts[i].normal_O = g.fingers[i].normal_O;
-    contacts[i].mu = options.sampler.mu;
-  }
+  const std::array<Contact, kMaxFingers> contacts = contacts_of(g, options.sampler.mu);
   AssessOptions a;
   a.mu = options.sampler.mu;
   a.safety_factor = options.safety_factor;
@@ -168,12 +174,7 @@ void refine(const EvaluationContext& ctx, Evaluation* ev) {
 void add_epsilon(const EvaluationContext& ctx, double force_reference, PlannedGrasp* g) {
   if (!g->assessment.force_closure) return;
   const PlanOptions& options = ctx.options;
-  std::array<Contact, kMaxFingers> contacts;
-  for (int i = 0; i < g->n; ++i) {
-    contacts[i].p_OC = g->fingers[i].p_OC;
-    contacts[i].normal_O = g->fingers[i].normal_O;
-    contacts[i].mu = options.sampler.mu;
-  }
+  const std::array<Contact, kMaxFingers> contacts = contacts_of(*g, options.sampler.mu);
   QualityOptions q;
   q.pyramid_sides = options.quality_pyramid_sides;
   q.torque_length = ctx.torque_length;

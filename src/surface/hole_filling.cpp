@@ -3,6 +3,8 @@
 
 #include "grasp/surface/hole_filling.hpp"
 
+#include "surface/mesh_indices.hpp"
+
 #include <array>
 #include <iterator>
 #include <ostream>
@@ -32,23 +34,13 @@ using Polygons = std::vector<std::array<std::size_t, 3>>;
 /// Holes with more edges than this skip CGAL's O(n^3) fallback search.
 constexpr std::size_t kMaxCubicHole = 300;
 
-void validate_indices(const TriangleMesh& mesh) {
-  const auto n = static_cast<long long>(mesh.vertices.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (const int i : mesh.triangles[t])
-      if (i < 0 || i >= n)
-        throw std::invalid_argument("fill_holes: triangle " + std::to_string(t) +
-                                    " has vertex index " + std::to_string(i) + " outside [0, " +
-                                    std::to_string(n) + ")");
-}
-
 /// The triangles with three distinct indices, as a consistently oriented soup
 /// that is a valid halfedge mesh (orient_polygon_soup splits what does not fit).
 void oriented_soup(const TriangleMesh& mesh, std::vector<Point>* points, Polygons* polys) {
   points->reserve(mesh.vertices.size());
   for (const auto& v : mesh.vertices) points->emplace_back(v.x(), v.y(), v.z());
   for (const auto& t : mesh.triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    if (detail::repeats_index(t)) continue;
     polys->push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
                       static_cast<std::size_t>(t[2])});
   }
@@ -91,7 +83,7 @@ TriangleMesh triangle_mesh(const Mesh& sm) {
 }  // namespace
 
 HoleFilling fill_holes(const TriangleMesh& mesh) {
-  validate_indices(mesh);
+  detail::validate_indices(mesh, "fill_holes");
   std::vector<Point> points;
   Polygons polys;
   oriented_soup(mesh, &points, &polys);

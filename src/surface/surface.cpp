@@ -7,6 +7,8 @@
 
 #include "grasp/surface/surface.hpp"
 
+#include "surface/mesh_indices.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -56,22 +58,8 @@ Eigen::Vector3d to_eigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
-/// Throws unless every index of every triangle names a vertex.
-void validate_indices(const TriangleMesh& mesh, const char* where) {
-  const auto n = static_cast<long long>(mesh.vertices.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int i = mesh.triangles[t][k];
-      if (i < 0 || i >= n)
-        throw std::invalid_argument(std::string(where) + ": triangle " + std::to_string(t) +
-                                    " has vertex index " + std::to_string(i) + " outside [0, " +
-                                    std::to_string(n) + ")");
-    }
-}
-
-bool repeats_index(const std::array<int, 3>& t) {
-  return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-}
+using detail::repeats_index;
+using detail::validate_indices;
 
 /// Topology of an indexed triangle soup, from one sort of its directed edges.
 struct SoupStats {
@@ -524,5 +512,21 @@ bool Surface::contains(const Eigen::Vector3d& p) const {
   return squared_distance(p) == 0.0 ||
          winding_inside(m.mesh.vertices, m.solid_triangles, m.solid_box, p);
 }
+
+namespace detail {
+
+void validate_indices(const TriangleMesh& mesh, const char* where) {
+  const auto n = static_cast<long long>(mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int i = mesh.triangles[t][k];
+      if (i < 0 || i >= n)
+        throw std::invalid_argument(std::string(where) + ": triangle " + std::to_string(t) +
+                                    " has vertex index " + std::to_string(i) + " outside [0, " +
+                                    std::to_string(n) + ")");
+    }
+}
+
+}  // namespace detail
 
 }  // namespace grasp
