@@ -71,7 +71,7 @@ target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 # in .cpp files, never in include/grasp/.
 target_link_libraries(grasp_core
   PUBLIC Eigen3::Eigen Threads::Threads grasp_warnings
-  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} ${QHULL_R_LIBRARY} assimp::assimp fcl OpenSSL::Crypto gmp mpfr
+  PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} ${QHULL_R_LIBRARY} assimp::assimp OpenSSL::Crypto gmp mpfr
           pugixml::pugixml PkgConfig::MINIZIP)
 # sqrt without errno lets g++ vectorize the solver's loops.
 file(GLOB GRASP_SOLVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/solve/*.cpp)
@@ -105,8 +105,10 @@ if(GRASP_BUILD_TESTS)
   endforeach()
   add_executable(grasp_tests ${GRASP_TEST_SOURCES})
   target_include_directories(grasp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  # FCL is a test-only dependency: tests/reach/fcl_agreement_test.cpp checks that the
+  # hand's collision tests decide like FCL's.
   target_link_libraries(grasp_tests PRIVATE grasp_test_support nlohmann_json::nlohmann_json
-                        GTest::gtest GTest::gtest_main PkgConfig::MINIZIP)
+                        GTest::gtest GTest::gtest_main PkgConfig::MINIZIP fcl)
   target_compile_definitions(grasp_tests PRIVATE GRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(grasp_tests DISCOVERY_TIMEOUT 60)
   # The allocation-counting tests replace the global operator new, which would

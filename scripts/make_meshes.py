@@ -266,6 +266,17 @@ def uv_sphere_with_triangles(radius, n):
     return uv_sphere(radius, lon, lat, name=f"sphere_{n}")
 
 
+def bump(p, k):
+    """p moved radially by 20 % sin(k azimuth) sin(k polar angle) (poles stay put)."""
+    r = norm(p)
+    if r == 0.0:
+        return p
+    polar = math.acos(max(-1.0, min(1.0, p[2] / r)))
+    azimuth = math.atan2(p[1], p[0])
+    f = 1.0 + 0.2 * math.sin(k * azimuth) * math.sin(k * polar)
+    return tuple(c * f for c in p)
+
+
 def torus_tube(center_x, major, minor, theta0, arc_segments, tube_segments, name):
     """A segment of a torus in the xz-plane (axis y through (center_x, 0, 0)), the
     centre line at angles [-theta0, theta0] from +x, closed by flat end caps."""
@@ -714,6 +725,9 @@ def main(argv):
                     help="instead, write one UV sphere of exactly N triangles to OUT")
     ap.add_argument("--radius", type=float, default=40 * MM,
                     help="the sphere's radius in metres for --sphere-triangles (default 0.04)")
+    ap.add_argument("--bumps", type=int, default=0, metavar="K",
+                    help="with --sphere-triangles: displace the sphere radially by "
+                         "20%% sin(K azimuth) sin(K polar), a lumpy non-convex object")
     ap.add_argument("out", nargs="?", metavar="OUT", help="the output .obj for --sphere-triangles")
     args = ap.parse_args(argv)
 
@@ -724,8 +738,10 @@ def main(argv):
             m = uv_sphere_with_triangles(args.radius, args.sphere_triangles)
         except ValueError as e:
             ap.error(str(e))
+        if args.bumps:
+            m.v = [bump(p, args.bumps) for p in m.v]
         check_closed(m)
-        comment = (f"UV sphere, radius {args.radius} m, {len(m.f)} triangles, {len(m.v)} vertices\n"
+        comment = (f"UV sphere{' with %d bumps' % args.bumps if args.bumps else ''}, radius {args.radius} m, {len(m.f)} triangles, {len(m.v)} vertices\n"
                    "units: metres; closed, counter-clockwise seen from outside\n"
                    "written by scripts/make_meshes.py --sphere-triangles (not committed)")
         write(args.out, obj_bytes(m, comment), limit=None)

@@ -9,7 +9,6 @@
 
 #include "grasp/common/errors.hpp"
 #include "grasp/common/geometry.hpp"
-#include "grasp/common/parallel.hpp"
 #include "grasp/common/timing.hpp"
 #include "grasp/io/file_hash.hpp"
 #include "grasp/mesh/mesh.hpp"
@@ -152,21 +151,16 @@ PlanLoad object_load(const PlanRequest& req, const MeshInfo& info) {
   return load;
 }
 
-// The CGAL and FCL trees are independent: build them on two threads, unless the
-// caller asked for one (batch runs one plan per core).
+// One spatial index per mesh: the Surface's face tree, which the reachability
+// checks share.
 struct SearchTrees {
   std::unique_ptr<Surface> surface;
   std::unique_ptr<Reachability> reach;
 };
-SearchTrees build_trees(const TriangleMesh& mesh, const HandModel& hand, int threads) {
+SearchTrees build_trees(const TriangleMesh& mesh, const HandModel& hand) {
   SearchTrees trees;
-  const bool one_thread = threads == 1;
-  parallel_for(2, one_thread ? 1 : 2, [&](std::size_t task) {
-    if (task == 0)
-      trees.reach = std::make_unique<Reachability>(mesh, hand, one_thread ? 1 : 0);
-    else
-      trees.surface = std::make_unique<Surface>(mesh);
-  });
+  trees.surface = std::make_unique<Surface>(mesh);
+  trees.reach = std::make_unique<Reachability>(*trees.surface, hand);
   return trees;
 }
 
@@ -230,7 +224,7 @@ MeshPlan plan_mesh(const PlanRequest& req) {
   plan.load = object_load(req, plan.mesh);
 
   t = Clock::now();
-  const SearchTrees trees = build_trees(mesh, plan.hand, req.plan.threads);
+  const SearchTrees trees = build_trees(mesh, plan.hand);
   plan.seconds.surface = seconds_since(t);
 
   plan.result = plan_grasps(*trees.surface, *trees.reach, plan.load.wrench,

@@ -506,6 +506,150 @@ double Surface::squared_distance(const Eigen::Vector3d& p) const {
   return m.face_tree.squared_distance(to_cgal(p));
 }
 
+namespace {
+
+// Whether the segment [p0, p1] meets the box [lo, hi] (slab test).
+bool segment_meets_box(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const double* lo,
+                       const double* hi) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = p1(k) - p0(k);
+    if (d == 0.0) {
+      if (p0(k) < lo[k] || p0(k) > hi[k]) return false;
+      continue;
+    }
+    double a = (lo[k] - p0(k)) / d, b = (hi[k] - p0(k)) / d;
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Squared distance between two boxes: a lower bound on the distance between
+// anything inside them.
+double box_distance_sq(const CGAL::Bbox_3& a, const Eigen::AlignedBox3d& b) {
+  double d2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double gap = std::max({a.min(k) - b.max()(k), b.min()(k) - a.max(k), 0.0});
+    d2 += gap * gap;
+  }
+  return d2;
+}
+
+// The queries of the hand's shapes, as CGAL face-tree traversals (the tree's
+// internal traversal interface: go_further, intersection, do_intersect).
+struct ShapeWalk {
+  const std::vector<Eigen::Vector3d>& vertices;
+  const std::vector<std::array<int, 3>>& triangles;
+  const std::vector<int>& face_triangle;
+
+  template <class Primitive>
+  const std::array<int, 3>& triangle_of(const Primitive& primitive) const {
+    return triangles[static_cast<std::size_t>(
+        face_triangle[static_cast<std::size_t>(primitive.id())])];
+  }
+};
+
+// Stops at the first triangle closer than r to the segment.
+struct CapsuleWalk : ShapeWalk {
+  Eigen::Vector3d p0, p1;
+  double r2{0.0};
+  double lo[3], hi[3];  // the segment's box grown by r: nodes outside it are skipped
+  bool found{false};
+
+  bool go_further() const { return !found; }
+  template <class Query, class Primitive>
+  void intersection(const Query&, const Primitive& primitive) {
+    const auto& t = triangle_of(primitive);
+    found =
+        segment_triangle_distance_sq(p0, p1, vertices[t[0]], vertices[t[1]], vertices[t[2]]) < r2;
+  }
+  template <class Query, class Node>
+  bool do_intersect(const Query&, const Node& node) const {
+    const CGAL::Bbox_3& b = node.bbox();
+    for (int k = 0; k < 3; ++k)
+      if (b.max(k) < lo[k] || b.min(k) > hi[k]) return false;
+    const double blo[3] = {b.xmin() - std::sqrt(r2), b.ymin() - std::sqrt(r2),
+                           b.zmin() - std::sqrt(r2)};
+    const double bhi[3] = {b.xmax() + std::sqrt(r2), b.ymax() + std::sqrt(r2),
+                           b.zmax() + std::sqrt(r2)};
+    return segment_meets_box(p0, p1, blo, bhi);
+  }
+};
+
+// The least distance from the segment, pruning nodes no nearer than the best so far.
+struct SegmentDistanceWalk : ShapeWalk {
+  Eigen::Vector3d p0, p1;
+  Eigen::AlignedBox3d box;  // of the segment
+  double best2{std::numeric_limits<double>::infinity()};
+
+  bool go_further() const { return best2 > 0.0; }
+  template <class Query, class Primitive>
+  void intersection(const Query&, const Primitive& primitive) {
+    const auto& t = triangle_of(primitive);
+    best2 = std::min(best2, segment_triangle_distance_sq(p0, p1, vertices[t[0]], vertices[t[1]],
+                                                         vertices[t[2]]));
+  }
+  template <class Query, class Node>
+  bool do_intersect(const Query&, const Node& node) const {
+    return box_distance_sq(node.bbox(), box) < best2;
+  }
+};
+
+// Stops at the first triangle that comes inside the cylinder.
+struct CylinderWalk : ShapeWalk {
+  Cylinder cylinder;
+  Eigen::AlignedBox3d box;  // around the cylinder
+  bool found{false};
+
+  bool go_further() const { return !found; }
+  template <class Query, class Primitive>
+  void intersection(const Query&, const Primitive& primitive) {
+    const auto& t = triangle_of(primitive);
+    found = cylinder_meets_triangle(cylinder, vertices[t[0]], vertices[t[1]], vertices[t[2]]);
+  }
+  template <class Query, class Node>
+  bool do_intersect(const Query&, const Node& node) const {
+    return box_distance_sq(node.bbox(), box) == 0.0;
+  }
+};
+
+}  // namespace
+
+bool Surface::capsule_hits(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r) const {
+  const Impl& m = *impl_;
+  if (m.sm.number_of_faces() == 0 || !finite(p0) || !finite(p1) || !(r > 0.0)) return false;
+  CapsuleWalk walk{{m.mesh.vertices, m.mesh.triangles, m.face_triangle}, p0, p1, r * r, {}, {}};
+  for (int k = 0; k < 3; ++k) {
+    walk.lo[k] = std::min(p0(k), p1(k)) - r;
+    walk.hi[k] = std::max(p0(k), p1(k)) + r;
+  }
+  m.face_tree.traversal(0, walk);
+  return walk.found;
+}
+
+double Surface::segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+  const Impl& m = *impl_;
+  if (m.sm.number_of_faces() == 0 || !finite(p0) || !finite(p1))
+    return std::numeric_limits<double>::infinity();
+  SegmentDistanceWalk walk{{m.mesh.vertices, m.mesh.triangles, m.face_triangle}, p0, p1, {}};
+  walk.box = Eigen::AlignedBox3d(p0.cwiseMin(p1), p0.cwiseMax(p1));
+  m.face_tree.traversal(0, walk);
+  return std::sqrt(walk.best2);
+}
+
+bool Surface::cylinder_hits(const Cylinder& cylinder) const {
+  const Impl& m = *impl_;
+  if (m.sm.number_of_faces() == 0 || !finite(cylinder.centre_O) || !finite(cylinder.axis_O))
+    return false;
+  CylinderWalk walk{{m.mesh.vertices, m.mesh.triangles, m.face_triangle}, cylinder, {}};
+  walk.box = cylinder.bounding_box();
+  m.face_tree.traversal(0, walk);
+  return walk.found;
+}
+
 bool Surface::contains(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
   if (m.sm.number_of_faces() == 0 || !finite(p)) return false;

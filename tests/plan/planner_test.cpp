@@ -171,34 +171,6 @@ TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
 namespace grasp {
 namespace {
 
-// A mesh over 20k triangles gets two BVH halves built on two threads; the
-// decisions must be those of the same checks built on one thread, and right.
-TEST(Planner, SplitCollisionTreesDecideLikeOneThreadBuilds) {
-  TriangleMesh mesh = testing::make_prism(6000, 0.03, 0.1);  // 24000 triangles
-  check_and_orient(&mesh);
-  const HandModel hand = hand_preset("three-finger");
-  const Reachability two(mesh, hand, 0), one(mesh, hand, 1);
-  std::mt19937_64 rng(11);
-  int hits = 0;
-  for (int t = 0; t < 300; ++t) {
-    std::array<FingerPlacement, 3> f;
-    for (int i = 0; i < 3; ++i) {
-      const double a = 2 * kPi * uniform01(rng), z = 0.08 * (uniform01(rng) - 0.5);
-      f[i].normal_O = Vector3d(std::cos(a), std::sin(a), 0);
-      f[i].p_OC = Vector3d(0.03 * std::cos(a), 0.03 * std::sin(a), z);
-      // Half the fingers lean back into the object.
-      f[i].approach_O = uniform01(rng) < 0.5
-                            ? f[i].normal_O
-                            : Vector3d(-0.5 * f[i].normal_O + Vector3d(0, 0, 0.5)).normalized();
-    }
-    const Rejection a = two.check(f.data(), 3, Vector3d::UnitZ());
-    ASSERT_EQ(a, one.check(f.data(), 3, Vector3d::UnitZ())) << "trial " << t;
-    hits += a == Rejection::kFingerHitsObject;
-  }
-  EXPECT_GT(hits, 50);
-  EXPECT_LT(hits, 300);
-}
-
 // ---------------------------------------------------------------------------
 // The refinement and the ranking.
 

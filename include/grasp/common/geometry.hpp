@@ -2,7 +2,8 @@
 /// @file
 /// Pure geometry of point sets and indexed triangle sets, in the frame their points
 /// are expressed in (the object frame O throughout grasp): the one bounding-box
-/// helper and the one inside test.
+/// helper, the one inside test, and the exact distance and overlap tests of the
+/// hand's shapes (segments, capsules, a solid cylinder) against one triangle.
 
 #include <array>
 #include <vector>
@@ -37,5 +38,42 @@ double winding_number(const std::vector<Eigen::Vector3d>& vertices,
 bool winding_inside(const std::vector<Eigen::Vector3d>& vertices,
                     const std::vector<std::array<int, 3>>& triangles,
                     const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p);
+
+/// Squared distance between the segments [p0, p1] and [q0, q1] (Ericson, Real-Time
+/// Collision Detection 5.1.9); either may be a point.
+double segment_segment_distance_sq(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                   const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+
+/// The point of triangle abc nearest p (Ericson 5.1.5, by Voronoi regions).
+Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                          const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
+/// Squared distance between the segment [p0, p1] and the triangle abc: 0 when the
+/// segment crosses the triangle, else the least of its endpoints' distances to the
+/// triangle and its distances to the three edges (where a segment and a triangle
+/// that do not meet come closest). A capsule of radius r about the segment meets
+/// the triangle iff this is below r^2.
+double segment_triangle_distance_sq(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                    const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c);
+
+/// A solid circular cylinder: centre, unit axis, radius and half its height [m].
+struct Cylinder {
+  Eigen::Vector3d centre_O{0.0, 0.0, 0.0};
+  Eigen::Vector3d axis_O{0.0, 0.0, 1.0};  ///< unit
+  double radius{0.0};
+  double half_height{0.0};
+
+  /// The axis-aligned box around it (tight along each coordinate axis).
+  Eigen::AlignedBox3d bounding_box() const;
+};
+
+/// Whether the triangle abc comes strictly inside the solid cylinder: the part of
+/// the triangle between the two cap planes (a convex polygon, clipped exactly) comes
+/// closer than the radius to the axis line. That polygon's distance to the line is
+/// 0 where the line pierces it, else the least over its edges of the segment-to-line
+/// distance (the distance is convex over the polygon).
+bool cylinder_meets_triangle(const Cylinder& cylinder, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
 }  // namespace grasp

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The hand model and the reachability checks of a fingertip placement. FCL lives
-/// behind this interface, in src/reach/reachability.cpp only. Hand files are read
-/// and written by io/hand_json.hpp.
+/// The hand model and the reachability checks of a fingertip placement, made on
+/// the object's Surface (grasp/surface/surface.hpp). Hand files are read and
+/// written by io/hand_json.hpp.
 ///
 /// Geometry of a placement (all in the object frame O, metres). For finger i with
 /// contact p_i, outward unit normal n_i and unit approach a_i (away from the object):
@@ -95,22 +95,25 @@ struct FingerPlacement {
   Eigen::Vector3d approach_O{0.0, 0.0, 1.0};  ///< unit, finger axis direction away from the object
 };
 
-/// Checks placements against one object with one hand (BVH built once;
-/// check() is const and safe to call from several threads at once).
+/// Checks placements against one object with one hand, on the object's Surface
+/// (its one face tree: no index of its own; check() is const and safe to call from
+/// several threads at once).
 ///
-/// Collision caveats (FCL 0.7): a shape is tested against the mesh's triangles, not
-/// its solid. A finger always has its tip outside the object, so a finger that enters
-/// the solid crosses the surface and is found; the palm could lie wholly inside, so
-/// when FCL finds no palm contact the palm centre is also tested for being inside the
-/// mesh (generalized winding number, O(triangles), only when the centre is inside the
-/// mesh's bounding box). Touching is decided by libccd's MPR to about 1e-6 m.
+/// The tests are exact up to rounding, on the surface's non-degenerate triangles: a
+/// finger meets the object when some triangle is closer than finger_radius to its
+/// axis segment; the palm when some triangle comes inside its cylinder, or when its
+/// centre lies inside the closed surface (Surface::contains: a palm wholly inside the
+/// solid crosses no triangle). A finger always has its tip outside the object, so a
+/// finger that enters the solid crosses the surface and is found.
 class Reachability {
  public:
+  /// Checks against `surface`, which must outlive this object.
+  /// @throws std::invalid_argument for a hand validate_hand rejects.
+  Reachability(const Surface& surface, const HandModel& hand);
+  /// Builds a Surface of its own from the mesh.
   /// @throws std::invalid_argument for a mesh without triangles, bad vertex indices
   /// or non-finite vertices, or a hand validate_hand rejects.
-  /// Builds the collision trees; a mesh over 20k triangles is split into two
-  /// spatial halves built on two threads unless `build_threads` is 1.
-  Reachability(const TriangleMesh& mesh, const HandModel& hand, int build_threads = 0);
+  Reachability(const TriangleMesh& mesh, const HandModel& hand);
   ~Reachability();
   Reachability(const Reachability&) = delete;
   Reachability& operator=(const Reachability&) = delete;

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "grasp/common/geometry.hpp"
 #include "grasp/common/random.hpp"
 #include "grasp/mesh/mesh.hpp"
 
@@ -107,6 +108,17 @@ class Surface {
   SurfacePoint closest_point(const Eigen::Vector3d& p) const;
   /// Squared distance from p to the surface [m^2]; +inf on an empty surface.
   double squared_distance(const Eigen::Vector3d& p) const;
+  /// Whether the capsule of radius r about the segment [p0, p1] meets the surface:
+  /// some triangle is closer than r to the segment (segment_triangle_distance_sq,
+  /// grasp/common/geometry.hpp: exact up to rounding). The same face tree as every
+  /// other query; the walk stops at the first such triangle.
+  bool capsule_hits(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r) const;
+  /// Distance from the segment [p0, p1] to the surface [m]; +inf on an empty surface.
+  double segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const;
+  /// Whether the solid cylinder meets the surface: some triangle comes strictly
+  /// inside it (cylinder_meets_triangle). A cylinder wholly inside a closed surface
+  /// meets no triangle: test contains() for that.
+  bool cylinder_hits(const Cylinder& cylinder) const;
   /// Whether p is inside the closed surface or on it: on it when squared_distance(p)
   /// is 0, else inside by the generalized winding number of the non-degenerate
   /// triangles (winding_inside, grasp/common/geometry.hpp: the one inside test, which
