@@ -76,6 +76,7 @@ struct EvaluationContext {
   const Wrench& load;
   const Vector3d& p_Ocom;
   const PlanOptions& options;
+  SolveOptions solve;     ///< options.solve without the residual (never reported)
   double load_magnitude;  ///< [N], see plan_grasps
   double torque_length;   ///< [m], half the bounding-box diagonal
 };
@@ -120,7 +121,7 @@ Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext&
     contacts[i].mu = options.sampler.mu / options.safety_factor;
     for (int j = 0; j < i; ++j) distinct = distinct && contacts[i].p_OC != contacts[j].p_OC;
   }
-  if (distinct) solve_force_distribution(contacts.data(), n, ctx.load, options.solve, &g.forces);
+  if (distinct) solve_force_distribution(contacts.data(), n, ctx.load, ctx.solve, &g.forces);
   ev.t_solve = seconds_since(t);
   ev.solved = distinct && g.forces.feasible;
   ev.refinable = ev.solved || (distinct && ctx.reach.hand().contact_radius > 0.0);
@@ -289,12 +290,15 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
   for (const Vector3d& v : surface.mesh().vertices)
     half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
   const Eigen::AlignedBox3d box = bounding_box(surface.mesh().vertices);
+  SolveOptions solve = options.solve;
+  solve.measure_residual = false;
   const EvaluationContext ctx{
       surface,
       reach,
       load,
       p_Ocom,
       options,
+      solve,
       load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12),
       std::max(0.5 * box.diagonal().norm(), 1e-12)};
 

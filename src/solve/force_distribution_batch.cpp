@@ -20,6 +20,10 @@
 
 #include "solve/validation.hpp"
 
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off", "no-trapping-math")
+#include "solve/kw_core.hpp"
+
 namespace grasp {
 
 std::size_t GraspBatch::padded_stride(std::size_t count) {
@@ -76,30 +80,27 @@ Wrench GraspBatch::load(std::size_t g) const {
 // ---------------------------------------------------------------------------------
 // The vectorised kernel.
 //
-// It evaluates the one-grasp fast path (solve_fast<N> in src/solve/force_distribution.cpp)
-// with the same operations in the same order and without FMA contraction (the pragma
-// below; the library is built for baseline x86-64, which has no FMA), so every value
-// and every degeneracy test is bit-identical to the one-grasp path. That matters: the
-// 2x2 solve of eq. 8 amplifies any rounding difference by the condition number of S,
-// which exceeds 1e4 in about 2 % of random three-finger grasps (the projected triangle
-// is thin when the wrench axis nearly lies in the contact plane), so merely "equal
-// closed forms" disagree there by more than 1e-12.
-// Where solve_fast gives up (zero load or pure couple, contacts on the axis, collinear
+// It runs the one-grasp fast path's core (solve/kw_core.hpp, which solve_fast in
+// force_distribution.cpp runs too) over the grasps, without FMA contraction (the
+// pragma below; the library is built for baseline x86-64, which has no FMA), so every
+// value and every degeneracy test is bit-identical to the one-grasp path. That
+// matters: the 2x2 solve of eq. 8 amplifies any rounding difference by the condition
+// number of S, which exceeds 1e4 in about 2 % of random three-finger grasps (the
+// projected triangle is thin when the wrench axis nearly lies in the contact plane),
+// so merely "equal closed forms" disagree there by more than 1e-12.
+// Where the core gives up (zero load or pure couple, contacts on the axis, collinear
 // projected contacts, a contact at the centroid, n = 2 with a residual above the
 // tolerance) the kernel marks the grasp (scale = NaN) and solve_batch re-solves it with
 // solve_force_distribution itself.
-// KEEP IN STEP with solve_fast: the ForceDistributionBatch tests compare the two.
 //
-// Branch-free body: every quotient and root is formed for every lane and the results
-// selected (no-trapping-math lets g++ if-convert them); a grasp's outputs are written
-// even when it is marked, and overwritten by the re-solve.
+// Branch-free body (no-trapping-math lets g++ if-convert the core's selects); a
+// grasp's outputs are written even when it is marked, and overwritten by the re-solve.
+// The core is included inside the pragma region (at the top of this file) so that it
+// is compiled, and inlined, with these options; the region ends after the kernels.
 // ---------------------------------------------------------------------------------
-#pragma GCC push_options
-#pragma GCC optimize("fp-contract=off", "no-trapping-math")
-
 namespace {
 
-constexpr double kDegenerate = 1e-12;  // as detail::kDegenerate (src/solve/solver_internal.hpp)
+namespace kw = detail::kw;
 
 // The kernel's arguments (restrict: inputs and outputs never overlap).
 #define GRASP_BATCH_PARAMS                                                                   \
@@ -112,170 +113,48 @@ constexpr double kDegenerate = 1e-12;  // as detail::kDegenerate (src/solve/solv
 #define GRASP_BATCH_ARGS \
   count, stride, tolerance, px, py, pz, mu, fx, fy, fz, mx, my, mz, oFx, oFy, oFz, oFI, otan, oscale
 
-// std::max(a, b) without the header template (whose definition carries other options).
-inline __attribute__((always_inline)) double max2(double a, double b) { return a < b ? b : a; }
+// Grasp g's contacts as the core reads them: contact i at [i * stride + g].
+struct BatchIn {
+  const double* __restrict x, * __restrict y, * __restrict z, * __restrict m;
+  std::size_t stride;
+  inline __attribute__((always_inline)) double px(int i) const { return x[at(i)]; }
+  inline __attribute__((always_inline)) double py(int i) const { return y[at(i)]; }
+  inline __attribute__((always_inline)) double pz(int i) const { return z[at(i)]; }
+  inline __attribute__((always_inline)) double mu(int i) const { return m[at(i)]; }
+  inline __attribute__((always_inline)) std::size_t at(int i) const {
+    return static_cast<std::size_t>(i) * stride;
+  }
+};
 
 template <int N>
 inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
   static_assert(N >= 2 && N <= kBatchMaxContacts, "n = 2..8");
-  constexpr int n = N;
-  const double inv_n = 1.0 / n;
 #pragma GCC ivdep
   for (std::size_t g = 0; g < count; ++g) {
-    // Centroid, contact offsets r_i = p_i - O, grasp size.
-    double rx[N], ry[N], rz[N];
-    double Ox = 0, Oy = 0, Oz = 0;
-#pragma GCC unroll 8
-    for (int i = 0; i < n; ++i) {
-      rx[i] = px[i * stride + g];
-      ry[i] = py[i * stride + g];
-      rz[i] = pz[i * stride + g];
-      Ox += rx[i];
-      Oy += ry[i];
-      Oz += rz[i];
-    }
-    Ox *= inv_n;
-    Oy *= inv_n;
-    Oz *= inv_n;
-    const double Fx = fx[g], Fy = fy[g], Fz = fz[g];
-    // Moment about the centroid, (P - O) x F + C, with P = 0 and C = M_O.
-    const double Px = 0.0 - Ox, Py = 0.0 - Oy, Pz = 0.0 - Oz;
-    const double Mx = Py * Fz - Pz * Fy + mx[g];
-    const double My = Pz * Fx - Px * Fz + my[g];
-    const double Mz = Px * Fy - Py * Fx + mz[g];
-    const double f2 = Fx * Fx + Fy * Fy + Fz * Fz;
-    const double m2 = Mx * Mx + My * My + Mz * Mz;
-    double L2 = 0;
-#pragma GCC unroll 8
-    for (int i = 0; i < n; ++i) {
-      rx[i] = rx[i] - Ox;
-      ry[i] = ry[i] - Oy;
-      rz[i] = rz[i] - Oz;
-      L2 += rx[i] * rx[i] + ry[i] * ry[i] + rz[i] * rz[i];
-    }
-    bool ok = (f2 * L2 * inv_n > 1e-24 * m2) & (L2 > 0);  // else a pure couple or no load
-
-    const double f = __builtin_sqrt(f2);
-    const double inv_f = 1.0 / f;
-    const double ux = Fx * inv_f, uy = Fy * inv_f, uz = Fz * inv_f;
-    const double c = ux * Mx + uy * My + uz * Mz;
-    const double inv_f2 = inv_f * inv_f;
-    const double ax = (Fy * Mz - Fz * My) * inv_f2;
-    const double ay = (Fz * Mx - Fx * Mz) * inv_f2;
-    const double az = (Fx * My - Fy * Mx) * inv_f2;
-    // Body frame (Duff et al.), columns X_B, Y_B, Z_B = u.
-    const double sign = __builtin_copysign(1.0, uz);
-    const double fa = -1.0 / (sign + uz);
-    const double fb = ux * uy * fa;
-    const double Xx = 1.0 + sign * ux * ux * fa, Xy = sign * fb, Xz = -sign * ux;
-    const double Yx = fb, Yy = sign + uy * uy * fa, Yz = -uy;
-    const double xs = Xx * ax + Xy * ay + Xz * az;
-    const double ys = Yx * ax + Yy * ay + Yz * az;
-
-    // Contacts in B, and the moment matrix S.
-    double x[N], y[N], z[N];
-    double Sxx = 0, Syy = 0, Sxy = 0;
-#pragma GCC unroll 8
-    for (int i = 0; i < n; ++i) {
-      x[i] = Xx * rx[i] + Xy * ry[i] + Xz * rz[i];
-      y[i] = Yx * rx[i] + Yy * ry[i] + Yz * rz[i];
-      z[i] = ux * rx[i] + uy * ry[i] + uz * rz[i];
-      Sxx += x[i] * x[i];
-      Syy += y[i] * y[i];
-      Sxy += x[i] * y[i];
-    }
-    const double nI = Sxx + Syy;
-    ok &= nI > kDegenerate * L2;  // else the contacts lie on the axis
-    const double det = Sxx * Syy - Sxy * Sxy;
-    if (N > 2) ok &= det > kDegenerate * nI * nI;  // else the projected contacts are collinear
-
-    // Method I planar forces (eq. 4), then F_z (eq. 8) in the basis (1, x, y).
-    const double k = c / nI;
-    double zFx = 0, zFy = 0;
-#pragma GCC unroll 8
-    for (int i = 0; i < n; ++i) {
-      zFx -= z[i] * k * y[i];
-      zFy += z[i] * k * x[i];
-    }
-    const double gx = zFx + xs * f, gy = zFy + ys * f;
-    double wx, wy;
-    if constexpr (N == 2) {
-      // S has rank one: eq. 8's least-squares answer; the residual below judges it.
-      const double w = 2.0 * (x[0] * gx + y[0] * gy) / (nI * nI);
-      wx = w * x[0];
-      wy = w * y[0];
-    } else {
-      wx = (Syy * gx - Sxy * gy) / det;
-      wy = (Sxx * gy - Sxy * gx) / det;
-    }
-    const double fz_mean = f * inv_n;
-
-    // Eq. 20 without normalising e_i: with d_i^2 = |q_i|^2, A_i = F_iz z_i and
-    // T_i = tang_i d_i, s = max_i (T_i / mu_i + A_i) / d_i^2.
-    double Fzb[N], A[N], T[N], D2[N];
-    double s = 0;
-    const double min_d2 = 1e-18 * L2 * inv_n;
-#pragma GCC unroll 8
-    for (int i = 0; i < n; ++i) {
-      const double planar_d2 = x[i] * x[i] + y[i] * y[i];
-      const double d2 = planar_d2 + z[i] * z[i];
-      ok &= d2 > min_d2;  // else contact i sits at the centroid
-      D2[i] = d2;
-      Fzb[i] = fz_mean + x[i] * wx + y[i] * wy;
-      A[i] = Fzb[i] * z[i];
-      const double Feq2 = k * k * planar_d2 + Fzb[i] * Fzb[i];
-      T[i] = __builtin_sqrt(max2(d2 * Feq2 - A[i] * A[i], 0.0));
-      const double m = mu[i * stride + g];
-      s = max2(s, max2(T[i] + m * A[i], 0.0) / (m * d2));
-    }
-
+    kw::Core<N> k;
+    kw::solve_core<N>(BatchIn{px + g, py + g, pz + g, mu + g, stride}, fx[g], fy[g], fz[g], 0.0,
+                      0.0, 0.0, mx[g], my[g], mz[g], k);
     // Forces in O: R Feq_B - s r_i; F_iI = s d_i; tan(phi) = T_i / (s d_i^2 - A_i).
-    double sFx = 0, sFy = 0, sFz = 0, sMx = 0, sMy = 0, sMz = 0;
+    kw::Sums sums;
 #pragma GCC unroll 8
-    for (int i = 0; i < n; ++i) {
-      const double bx = -k * y[i], by = k * x[i], bz = Fzb[i];
-      const double qx = Xx * bx + Yx * by + ux * bz;
-      const double qy = Xy * bx + Yy * by + uy * bz;
-      const double qz = Xz * bx + Yz * by + uz * bz;
-      const double Ix = -s * rx[i], Iy = -s * ry[i], Iz = -s * rz[i];
-      const double Gx = qx + Ix, Gy = qy + Iy, Gz = qz + Iz;
-      oFx[i * stride + g] = Gx;
-      oFy[i * stride + g] = Gy;
-      oFz[i * stride + g] = Gz;
-      oFI[i * stride + g] = s * __builtin_sqrt(D2[i]);
-      const double normal_scaled = s * D2[i] - A[i];
-      // friction_ratio(T, normal_scaled): NaN when the finger would pull. The
-      // quotient is formed unconditionally so that the loop if-converts, and the
-      // test (normal_scaled == 0 && T == 0) is spelled so g++ 12 keeps it in the
-      // vector domain.
-      const double ratio = T[i] / normal_scaled;
-      const double no_force = __builtin_fabs(normal_scaled) + T[i] == 0.0 ? 0.0 : kNaN;
-      otan[i * stride + g] = normal_scaled > 0.0 ? ratio : no_force;
-      if constexpr (N == 2) {
-        sFx += Gx;
-        sFy += Gy;
-        sFz += Gz;
-        sMx += ry[i] * Gz - rz[i] * Gy;
-        sMy += rz[i] * Gx - rx[i] * Gz;
-        sMz += rx[i] * Gy - ry[i] * Gx;
-      }
+    for (int i = 0; i < N; ++i) {
+      const kw::Force f = kw::contact_force(k, i);
+      const std::size_t at = static_cast<std::size_t>(i) * stride + g;
+      oFx[at] = f.Gx;
+      oFy[at] = f.Gy;
+      oFz[at] = f.Gz;
+      oFI[at] = k.s * __builtin_sqrt(k.D2[i]);
+      otan[at] = kw::tan_phi(k.T[i], k.s * k.D2[i] - k.A[i]);
+      if constexpr (N == 2) kw::accumulate(k, i, f, sums);
     }
-    if constexpr (N == 2) {
-      // Two contacts carry only loads without a moment about their line: the
-      // one-grasp path keeps its answer only when it balances the load.
-      const double L = __builtin_sqrt(L2 * inv_n);
-      const double residual_force = __builtin_sqrt(
-          (sFx - Fx) * (sFx - Fx) + (sFy - Fy) * (sFy - Fy) + (sFz - Fz) * (sFz - Fz));
-      const double residual_moment = __builtin_sqrt(
-          (sMx - Mx) * (sMx - Mx) + (sMy - My) * (sMy - My) + (sMz - Mz) * (sMz - Mz));
-      const double scale = f + __builtin_sqrt(m2) / L + s * L * n;
-      const double residual_relative = (residual_force + residual_moment / L) / scale;
-      ok &= residual_relative <= tolerance;
-    }
+    bool ok = k.ok;
+    // Two contacts carry only loads without a moment about their line: the
+    // one-grasp path keeps its answer only when it balances the load.
+    if constexpr (N == 2) ok &= kw::residual(k, sums).relative <= tolerance;
     // s is never NaN (max2 keeps the running maximum against NaN), so NaN marks a
     // grasp for the one-grasp path. No byte store here: a uint8 output would make
     // the vectoriser process 64 grasps at a time and spill everything.
-    oscale[g] = ok ? s : kNaN;
+    oscale[g] = ok ? k.s : kNaN;
   }
 }
 

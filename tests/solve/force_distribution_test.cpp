@@ -303,5 +303,38 @@ TEST(ForceDistribution, ValidateNamesTheOffendingField) {
   expect_message(many, hex_nut_load(), "at most");
 }
 
+// Skipping the residual changes nothing else, bit for bit; two contacts still
+// measure it (it decides their feasibility).
+TEST(ForceDistribution, SkippingTheResidualLeavesEveryOtherFieldAlone) {
+  for (int n = 2; n <= 8; ++n) {
+    const auto pool = testing::random_problems(n, 200, 13, testing::kOnSphere);
+    SolveOptions full, lean;
+    full.interaction = lean.interaction = Interaction::kCentroid;
+    lean.measure_residual = false;
+    int fast = 0;
+    for (const auto& p : pool) {
+      ForceDistribution a, b;
+      solve_force_distribution(p.contacts.data(), n, p.load, full, &a);
+      solve_force_distribution(p.contacts.data(), n, p.load, lean, &b);
+      ASSERT_EQ(a.feasible, b.feasible);
+      EXPECT_EQ(a.scale, b.scale);
+      for (int i = 0; i < n; ++i) {
+        EXPECT_EQ(a.contacts[i].force_O, b.contacts[i].force_O);
+        const double ta = a.contacts[i].tan_phi_actual, tb = b.contacts[i].tan_phi_actual;
+        EXPECT_TRUE(ta == tb || (std::isnan(ta) && std::isnan(tb)));  // NaN: would pull
+      }
+      EXPECT_LE(a.residual_relative, 1e-9);
+      if (n == 2) {
+        EXPECT_EQ(a.residual_relative, b.residual_relative);
+      } else if (std::isnan(b.residual_relative)) {
+        ++fast;
+      }
+    }
+    if (n > 2) {
+      EXPECT_GT(fast, 150) << "n = " << n;  // the fast path took most of them
+    }
+  }
+}
+
 }  // namespace
 }  // namespace grasp

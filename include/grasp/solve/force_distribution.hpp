@@ -66,6 +66,11 @@ struct SolveOptions {
   Interaction interaction{Interaction::kPaper};
   /// Relative equilibrium residual above which the problem is reported infeasible.
   double feasibility_tolerance{1e-9};
+  /// Measure the equilibrium residual (ForceDistribution::residual_*). The fast path
+  /// (Method I, n >= 3) balances the load by construction, so a caller that does not
+  /// report the residual (the planner) can skip it; those fields are then NaN. Two
+  /// contacts, and the general path, always measure it.
+  bool measure_residual{true};
 };
 
 /// The solved forces at one contact, all in the object frame O, forces on the object.
@@ -100,6 +105,7 @@ struct ForceDistribution {
   Eigen::Vector2d p_BA_xy{kNaN, kNaN};  ///< (x$, y$): where the axis meets X_B-Y_B [m]
   double scale{kNaN};                   ///< interaction scale s (kPaper / kCentroid: F_iI = s d_i)
   Interaction interaction_used{Interaction::kPaper};
+  // NaN when SolveOptions::measure_residual was false on the fast path:
   double residual_force{kNaN};     ///< |sum F_i - force| [N]
   double residual_moment{kNaN};    ///< |sum (p_i - O) x F_i - M_O| [N m]
   double residual_relative{kNaN};  ///< (res_force + res_moment/L) / (|f| + |M_O|/L + sum |F_i|)
