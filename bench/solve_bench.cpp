@@ -42,7 +42,7 @@ SolveOptions fast_options() {
   SolveOptions o;
   o.method = Method::kI;
   o.interaction = Interaction::kCentroid;
-  o.measure_residual = false;
+  o.diagnostics = false;
   return o;
 }
 

@@ -291,7 +291,7 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
     half_diagonal = std::max(half_diagonal, (v - p_Ocom).norm());
   const Eigen::AlignedBox3d box = bounding_box(surface.mesh().vertices);
   SolveOptions solve = options.solve;
-  solve.measure_residual = false;
+  solve.diagnostics = false;
   const EvaluationContext ctx{
       surface,
       reach,

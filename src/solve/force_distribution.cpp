@@ -113,9 +113,9 @@ bool solve_fast(const Contact* contacts, const Wrench& load, const SolveOptions&
                     load.couple_O.y(), load.couple_O.z(), k);
   if (!k.ok) return false;
   ForceDistribution& d = *out;
-  // Equilibrium holds by construction for n >= 3; the residual is measured only
-  // when asked for, and always for n = 2, where it decides feasibility.
-  const bool measure = N == 2 || options.measure_residual;
+  // Equilibrium holds by construction for n >= 3: the residual and the other
+  // diagnostics only when asked for, and for n = 2 always (it decides feasibility).
+  const bool diagnostics = N == 2 || options.diagnostics;
   kw::Sums sums;
   for (int i = 0; i < N; ++i) {
     const kw::Force g = kw::contact_force(k, i);
@@ -123,10 +123,7 @@ bool solve_fast(const Contact* contacts, const Wrench& load, const SolveOptions&
     ci.equilibrating_force_O = Vector3d(g.qx, g.qy, g.qz);
     ci.interaction_force_O = Vector3d(g.Ix, g.Iy, g.Iz);
     ci.force_O = Vector3d(g.Gx, g.Gy, g.Gz);
-    const double dist = std::sqrt(k.D2[i]);
-    ci.interaction_magnitude = k.s * dist;
     const double normal_scaled = k.s * k.D2[i] - k.A[i];  // normal force times d_i
-    ci.normal_force_predicted = normal_scaled / dist;
     ci.tan_phi_predicted = kw::tan_phi(k.T[i], normal_scaled);
     ci.mu = contacts[i].mu;
     ci.has_normal = contacts[i].has_normal();
@@ -137,9 +134,17 @@ bool solve_fast(const Contact* contacts, const Wrench& load, const SolveOptions&
       ci.tan_phi_actual = kNaN;
       ci.slips = false;
     }
-    if (measure) kw::accumulate(k, i, g, sums);
+    if (diagnostics) {
+      const double dist = std::sqrt(k.D2[i]);
+      ci.interaction_magnitude = k.s * dist;
+      ci.normal_force_predicted = normal_scaled / dist;
+      kw::accumulate(k, i, g, sums);
+    } else {
+      ci.interaction_magnitude = kNaN;
+      ci.normal_force_predicted = kNaN;
+    }
   }
-  if (measure) {
+  if (diagnostics) {
     const kw::Residual r = kw::residual(k, sums);
     // Two contacts and a load with a moment about their line: the general path
     // recomputes and explains.

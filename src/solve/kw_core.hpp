@@ -10,6 +10,8 @@
 // clear `ok`, so the batch loop vectorises; the one-grasp path falls back to the
 // general solver when `ok` is false. Plain scalar arithmetic close to the paper's
 // operation count: two square roots and one division per contact for the forces.
+// Its time is set by one long dependency chain (a square root, then divisions, each
+// waiting on the last), not by the operation count.
 
 #include <cstddef>
 

@@ -303,14 +303,14 @@ TEST(ForceDistribution, ValidateNamesTheOffendingField) {
   expect_message(many, hex_nut_load(), "at most");
 }
 
-// Skipping the residual changes nothing else, bit for bit; two contacts still
+// Skipping the diagnostics changes nothing else, bit for bit; two contacts still
 // measure it (it decides their feasibility).
-TEST(ForceDistribution, SkippingTheResidualLeavesEveryOtherFieldAlone) {
+TEST(ForceDistribution, SkippingTheDiagnosticsLeavesEveryOtherFieldAlone) {
   for (int n = 2; n <= 8; ++n) {
     const auto pool = testing::random_problems(n, 200, 13, testing::kOnSphere);
     SolveOptions full, lean;
     full.interaction = lean.interaction = Interaction::kCentroid;
-    lean.measure_residual = false;
+    lean.diagnostics = false;
     int fast = 0;
     for (const auto& p : pool) {
       ForceDistribution a, b;

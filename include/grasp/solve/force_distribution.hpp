@@ -66,11 +66,12 @@ struct SolveOptions {
   Interaction interaction{Interaction::kPaper};
   /// Relative equilibrium residual above which the problem is reported infeasible.
   double feasibility_tolerance{1e-9};
-  /// Measure the equilibrium residual (ForceDistribution::residual_*). The fast path
-  /// (Method I, n >= 3) balances the load by construction, so a caller that does not
-  /// report the residual (the planner) can skip it; those fields are then NaN. Two
-  /// contacts, and the general path, always measure it.
-  bool measure_residual{true};
+  /// Compute the diagnostic fields: the equilibrium residual (residual_*), and per
+  /// contact interaction_magnitude and normal_force_predicted. The fast path
+  /// (Method I, n >= 3) balances the load by construction, so a caller that reports
+  /// none of them (the planner) can skip them; they are then NaN. Two contacts, and
+  /// the general path, always compute them (the residual decides feasibility).
+  bool diagnostics{true};
 };
 
 /// The solved forces at one contact, all in the object frame O, forces on the object.
@@ -78,8 +79,10 @@ struct ContactForces {
   Eigen::Vector3d equilibrating_force_O{kNaN, kNaN, kNaN};  ///< [N]
   Eigen::Vector3d interaction_force_O{kNaN, kNaN, kNaN};    ///< -F_iI e_i [N]
   Eigen::Vector3d force_O{kNaN, kNaN, kNaN};                ///< their sum [N]
-  double interaction_magnitude{kNaN};                       ///< F_iI >= 0 means squeezing [N]
-  double normal_force_predicted{kNaN};                      ///< force component along -e_i [N]
+  /// F_iI >= 0 means squeezing [N]; NaN without SolveOptions::diagnostics (fast path)
+  double interaction_magnitude{kNaN};
+  /// Force component along -e_i [N]; NaN without SolveOptions::diagnostics (fast path)
+  double normal_force_predicted{kNaN};
   double normal_force_actual{kNaN};  ///< along the inward true normal; NaN if no normal [N]
   double tan_phi_predicted{kNaN};    ///< NaN: the finger would have to pull
   double tan_phi_actual{kNaN};       ///< NaN: no normal given, or the finger would pull
@@ -105,7 +108,7 @@ struct ForceDistribution {
   Eigen::Vector2d p_BA_xy{kNaN, kNaN};  ///< (x$, y$): where the axis meets X_B-Y_B [m]
   double scale{kNaN};                   ///< interaction scale s (kPaper / kCentroid: F_iI = s d_i)
   Interaction interaction_used{Interaction::kPaper};
-  // NaN when SolveOptions::measure_residual was false on the fast path:
+  // NaN when SolveOptions::diagnostics was false on the fast path:
   double residual_force{kNaN};     ///< |sum F_i - force| [N]
   double residual_moment{kNaN};    ///< |sum (p_i - O) x F_i - M_O| [N m]
   double residual_relative{kNaN};  ///< (res_force + res_moment/L) / (|f| + |M_O|/L + sum |F_i|)
