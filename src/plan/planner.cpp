@@ -171,6 +171,16 @@ void refine(const EvaluationContext& ctx, Evaluation* ev) {
   ev->t_refine = seconds_since(t);
 }
 
+// The paper's solve of a returned grasp again, with the diagnostics the candidates
+// went without (ctx.solve): the same forces, bit for bit, plus the residual and the
+// per-contact interaction magnitudes for callers of the struct API.
+void add_diagnostics(const EvaluationContext& ctx, PlannedGrasp* g) {
+  if (!g->forces.feasible) return;  // the general path has them already
+  const std::array<Contact, kMaxFingers> contacts =
+      contacts_of(*g, ctx.options.sampler.mu / ctx.options.safety_factor);
+  solve_force_distribution(contacts.data(), g->n, ctx.load, ctx.options.solve, &g->forces);
+}
+
 // Epsilon of a returned grasp (force closure is already known), and its score.
 void add_epsilon(const EvaluationContext& ctx, double force_reference, PlannedGrasp* g) {
   if (!g->assessment.force_closure) return;
@@ -266,8 +276,10 @@ void rank(const EvaluationContext& ctx, std::vector<Evaluation>& evals,
   // (ties keep the order above, which breaks ties by candidate index).
   std::vector<PlannedGrasp>& grasps = result->grasps;
   const auto t = Clock::now();
-  parallel_for(grasps.size(), ctx.options.threads,
-               [&](size_t k) { add_epsilon(ctx, force_reference, &grasps[k]); });
+  parallel_for(grasps.size(), ctx.options.threads, [&](size_t k) {
+    add_diagnostics(ctx, &grasps[k]);
+    add_epsilon(ctx, force_reference, &grasps[k]);
+  });
   stats.seconds_refine += seconds_since(t);
   std::stable_sort(grasps.begin(), grasps.end(), better);
 }
