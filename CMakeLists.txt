@@ -50,9 +50,8 @@ foreach(stage IN LISTS GRASP_STAGES)
 endforeach()
 
 # CGAL's usage requirements include -frounding-math, which stops g++ from
-# vectorising; keep them to the surface stage's files and the mesh stage's weld.
-file(GLOB GRASP_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/surface/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/mesh/weld.cpp)
+# vectorising; keep them to the surface stage's files.
+file(GLOB GRASP_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/surface/*.cpp)
 list(REMOVE_ITEM GRASP_SOURCES ${GRASP_CGAL_SOURCES})
 add_library(grasp_surface OBJECT ${GRASP_CGAL_SOURCES})
 set_target_properties(grasp_surface PROPERTIES POSITION_INDEPENDENT_CODE ON)

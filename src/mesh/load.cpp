@@ -265,11 +265,19 @@ void add_corners(const Instance& in, double scale, const std::string& path, Corn
   const bool mirror = lin.determinant() < 0;
   std::vector<Vector3d> p_OV(m->mNumVertices);
   std::vector<char> known(m->mNumVertices, 0);
+  // Many formats (OBJ, STL) repeat a position once per corner: widen and
+  // transform each distinct float triple once.
+  mesh_detail::ExactIndex<float> seen(m->mNumVertices / 4 + 1);
+  std::vector<Vector3d> p_seen;
+  p_seen.reserve(m->mNumVertices / 4 + 1);
   auto corner = [&](unsigned v) {
     if (known[v]) return p_OV[v];
     known[v] = 1;
     ++corners->referenced;
     const aiVector3D& a = m->mVertices[v];
+    bool added = false;
+    const int id = seen.insert({a.x, a.y, a.z}, &added);
+    if (!added) return p_OV[v] = p_seen[static_cast<std::size_t>(id)];
     const Vector3d p_file(widen(a.x), widen(a.y), widen(a.z));
     if (!p_file.allFinite())
       refuse(path,
@@ -283,6 +291,7 @@ void add_corners(const Instance& in, double scale, const std::string& path, Corn
                        " is not finite after the node transforms and the scale " +
                        fmt_double(scale) + "; check the file's transforms and --scale");
     p_OV[v] = p + Vector3d::Zero();  // -0.0 -> +0.0: the same position
+    p_seen.push_back(p_OV[v]);
     return p_OV[v];
   };
   for (unsigned f = 0; f < m->mNumFaces; ++f) {

@@ -1,33 +1,21 @@
-// Welding a triangle soup by exact position, with CGAL: see weld.hpp.
+// Welding a triangle soup by exact position: see weld.hpp.
 
 #include "mesh/weld.hpp"
-
-#include <array>
-#include <cstddef>
-
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Simple_cartesian.h>
 
 namespace grasp::mesh_detail {
 
 TriangleMesh weld_corners(const std::vector<Eigen::Vector3d>& p_OC) {
-  // Simple_cartesian<double>: Less_xyz_3 compares the doubles exactly.
-  using Point = CGAL::Simple_cartesian<double>::Point_3;
-  std::vector<Point> points;
-  points.reserve(p_OC.size());
-  for (const Eigen::Vector3d& p : p_OC) points.emplace_back(p.x(), p.y(), p.z());
-  std::vector<std::array<std::size_t, 3>> soup(p_OC.size() / 3);
-  for (std::size_t i = 0; i < soup.size(); ++i) soup[i] = {3 * i, 3 * i + 1, 3 * i + 2};
-
-  CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup(points, soup);
-
+  // A closed mesh of n triangles has about n / 2 vertices: p_OC.size() / 6.
+  ExactIndex<double> index(p_OC.size() / 6 + 1);
   TriangleMesh out;
-  out.vertices.reserve(points.size());
-  for (const Point& p : points) out.vertices.emplace_back(p.x(), p.y(), p.z());
-  out.triangles.reserve(soup.size());
-  for (const auto& t : soup)
-    out.triangles.push_back(
-        {static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  out.triangles.resize(p_OC.size() / 3);
+  for (std::size_t i = 0; i < out.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& p = p_OC[3 * i + static_cast<std::size_t>(k)];
+      out.triangles[i][static_cast<std::size_t>(k)] = index.insert({p.x(), p.y(), p.z()});
+    }
+  out.vertices.reserve(index.keys().size());
+  for (const auto& key : index.keys()) out.vertices.emplace_back(key[0], key[1], key[2]);
   return out;
 }
 

@@ -544,37 +544,46 @@ struct ShapeWalk {
   const std::vector<Eigen::Vector3d>& vertices;
   const std::vector<std::array<int, 3>>& triangles;
   const std::vector<int>& face_triangle;
+  const std::vector<Eigen::Vector3d>& normals;  // unit, per triangle
 
   template <class Primitive>
+  std::size_t triangle_index(const Primitive& primitive) const {
+    return static_cast<std::size_t>(face_triangle[static_cast<std::size_t>(primitive.id())]);
+  }
+  template <class Primitive>
   const std::array<int, 3>& triangle_of(const Primitive& primitive) const {
-    return triangles[static_cast<std::size_t>(
-        face_triangle[static_cast<std::size_t>(primitive.id())])];
+    return triangles[triangle_index(primitive)];
   }
 };
 
 // Stops at the first triangle closer than r to the segment.
 struct CapsuleWalk : ShapeWalk {
   Eigen::Vector3d p0, p1;
-  double r2{0.0};
+  double r{0.0}, r2{0.0};
   double lo[3], hi[3];  // the segment's box grown by r: nodes outside it are skipped
   bool found{false};
 
   bool go_further() const { return !found; }
   template <class Query, class Primitive>
   void intersection(const Query&, const Primitive& primitive) {
-    const auto& t = triangle_of(primitive);
-    found =
-        segment_triangle_distance_sq(p0, p1, vertices[t[0]], vertices[t[1]], vertices[t[2]]) < r2;
+    const std::size_t index = triangle_index(primitive);
+    const auto& t = triangles[index];
+    const Eigen::Vector3d& a = vertices[t[0]];
+    // Both ends farther than r from the triangle's plane, on the same side: so is
+    // the segment (a cheap exit for most triangles the box test lets through; the
+    // margin keeps it from deciding anything the exact test would not).
+    const Eigen::Vector3d& n = normals[index];
+    const double h0 = n.dot(p0 - a), h1 = n.dot(p1 - a), far = r * (1.0 + 1e-9);
+    if ((h0 > far && h1 > far) || (h0 < -far && h1 < -far)) return;
+    found = segment_triangle_distance_sq(p0, p1, a, vertices[t[1]], vertices[t[2]]) < r2;
   }
   template <class Query, class Node>
   bool do_intersect(const Query&, const Node& node) const {
     const CGAL::Bbox_3& b = node.bbox();
     for (int k = 0; k < 3; ++k)
       if (b.max(k) < lo[k] || b.min(k) > hi[k]) return false;
-    const double blo[3] = {b.xmin() - std::sqrt(r2), b.ymin() - std::sqrt(r2),
-                           b.zmin() - std::sqrt(r2)};
-    const double bhi[3] = {b.xmax() + std::sqrt(r2), b.ymax() + std::sqrt(r2),
-                           b.zmax() + std::sqrt(r2)};
+    const double blo[3] = {b.xmin() - r, b.ymin() - r, b.zmin() - r};
+    const double bhi[3] = {b.xmax() + r, b.ymax() + r, b.zmax() + r};
     return segment_meets_box(p0, p1, blo, bhi);
   }
 };
@@ -621,7 +630,8 @@ struct CylinderWalk : ShapeWalk {
 bool Surface::capsule_hits(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r) const {
   const Impl& m = *impl_;
   if (m.sm.number_of_faces() == 0 || !finite(p0) || !finite(p1) || !(r > 0.0)) return false;
-  CapsuleWalk walk{{m.mesh.vertices, m.mesh.triangles, m.face_triangle}, p0, p1, r * r, {}, {}};
+  CapsuleWalk walk{
+      {m.mesh.vertices, m.mesh.triangles, m.face_triangle, m.normals}, p0, p1, r, r * r, {}, {}};
   for (int k = 0; k < 3; ++k) {
     walk.lo[k] = std::min(p0(k), p1(k)) - r;
     walk.hi[k] = std::max(p0(k), p1(k)) + r;
@@ -634,7 +644,8 @@ double Surface::segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3
   const Impl& m = *impl_;
   if (m.sm.number_of_faces() == 0 || !finite(p0) || !finite(p1))
     return std::numeric_limits<double>::infinity();
-  SegmentDistanceWalk walk{{m.mesh.vertices, m.mesh.triangles, m.face_triangle}, p0, p1, {}};
+  SegmentDistanceWalk walk{
+      {m.mesh.vertices, m.mesh.triangles, m.face_triangle, m.normals}, p0, p1, {}};
   walk.box = Eigen::AlignedBox3d(p0.cwiseMin(p1), p0.cwiseMax(p1));
   m.face_tree.traversal(0, walk);
   return std::sqrt(walk.best2);
@@ -644,7 +655,7 @@ bool Surface::cylinder_hits(const Cylinder& cylinder) const {
   const Impl& m = *impl_;
   if (m.sm.number_of_faces() == 0 || !finite(cylinder.centre_O) || !finite(cylinder.axis_O))
     return false;
-  CylinderWalk walk{{m.mesh.vertices, m.mesh.triangles, m.face_triangle}, cylinder, {}};
+  CylinderWalk walk{{m.mesh.vertices, m.mesh.triangles, m.face_triangle, m.normals}, cylinder, {}};
   walk.box = cylinder.bounding_box();
   m.face_tree.traversal(0, walk);
   return walk.found;

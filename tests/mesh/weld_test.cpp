@@ -1,5 +1,5 @@
-// Welding by exact position (src/mesh/weld.cpp, CGAL): first-occurrence order,
-// exact comparison, and agreement with an obvious quadratic weld.
+// Welding by exact position (src/mesh/weld.cpp, a hash of exact coordinates):
+// first-occurrence order, exact comparison, and agreement with an obvious quadratic weld.
 
 #include <array>
 #include <cmath>
