@@ -85,11 +85,23 @@ Rejection Reachability::check(const FingerPlacement* fingers, int n,
   const Eigen::Vector3d palm_axis =
       h.has_palm ? unit(palm_axis_O, "palm_axis_O") : Eigen::Vector3d::UnitZ();
 
-  // (2) Each finger vs the object.
+  // (2) Each finger vs the object, the likeliest to hit first: the one whose
+  // approach leans furthest from its normal, towards the surface (the order changes
+  // only how soon a rejection is found, never which).
   const Surface& surface = *impl_->surface;
+  std::array<int, 5> order{0, 1, 2, 3, 4};
+  std::array<double, 5> lean{};
   for (int i = 0; i < n; ++i)
+    lean[i] = fingers[i].approach_O.dot(fingers[i].normal_O) / fingers[i].approach_O.norm() /
+              fingers[i].normal_O.norm();
+  for (int k = 1; k < n; ++k)  // insertion sort: n <= 5
+    for (int j = k; j > 0 && lean[order[j]] < lean[order[j - 1]]; --j)
+      std::swap(order[j], order[j - 1]);
+  for (int k = 0; k < n; ++k) {
+    const int i = order[k];
     if (surface.capsule_hits(g[i].tip, g[i].base, h.finger_radius))
       return Rejection::kFingerHitsObject;
+  }
 
   // (3) Finger pairs: capsules of equal radius r meet iff their axes come closer than 2r.
   const double d2 = 4.0 * h.finger_radius * h.finger_radius;
