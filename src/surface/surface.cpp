@@ -664,6 +664,8 @@ bool Surface::cylinder_hits(const Cylinder& cylinder) const {
 bool Surface::contains(const Eigen::Vector3d& p) const {
   const Impl& m = *impl_;
   if (m.sm.number_of_faces() == 0 || !finite(p)) return false;
+  // Outside the box of the triangles it is neither on nor inside them: no query.
+  if (!m.solid_box.contains(p)) return false;
   return squared_distance(p) == 0.0 ||
          winding_inside(m.mesh.vertices, m.solid_triangles, m.solid_box, p);
 }
