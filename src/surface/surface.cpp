@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <iterator>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -322,8 +323,11 @@ struct Surface::Impl {
   std::vector<std::array<int, 3>> solid_triangles;  // the non-degenerate ones, for contains()
   Eigen::AlignedBox3d solid_box;                    // of their vertices
   FaceTree face_tree;
-  EdgeTree edge_tree;
-  std::unique_ptr<Slicer> slicer;
+  // The slicer's tree of edges, built on the first slice() only: strategies that
+  // never slice do not pay for it.
+  mutable std::once_flag slicer_once;
+  mutable EdgeTree edge_tree;
+  mutable std::unique_ptr<Slicer> slicer;
 
   SurfacePoint make_point(const Point& p, FIndex f) const {
     SurfacePoint s;
@@ -383,13 +387,10 @@ Surface::Surface(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   m.solid_box = bounding_box(mesh.vertices, m.solid_triangles);
 
   if (m.sm.number_of_faces() == 0) return;
-  // Build everything now, so that the const queries only read.
+  // Build the face tree now, so that the const queries only read.
   m.face_tree.insert(faces(m.sm).first, faces(m.sm).second, m.sm);
   m.face_tree.build();
   m.face_tree.accelerate_distance_queries();
-  m.edge_tree.insert(edges(m.sm).first, edges(m.sm).second, m.sm);
-  m.edge_tree.build();
-  m.slicer = std::make_unique<Slicer>(m.sm, m.edge_tree);
 }
 
 Surface::~Surface() = default;
@@ -480,7 +481,14 @@ std::vector<std::vector<Eigen::Vector3d>> Surface::slice(const Eigen::Vector3d& 
                                                          double offset) const {
   const Impl& m = *impl_;
   std::vector<std::vector<Eigen::Vector3d>> out;
-  if (!m.slicer || !finite(n) || !std::isfinite(offset) || n.isZero()) return out;
+  if (m.sm.number_of_faces() == 0 || !finite(n) || !std::isfinite(offset) || n.isZero())
+    return out;
+  std::call_once(m.slicer_once, [&m] {
+    Mesh& sm = const_cast<Mesh&>(m.sm);  // the tree and the slicer only read it
+    m.edge_tree.insert(edges(sm).first, edges(sm).second, sm);
+    m.edge_tree.build();
+    m.slicer = std::make_unique<Slicer>(sm, m.edge_tree);
+  });
   std::vector<std::vector<Point>> polylines;
   (*m.slicer)(K::Plane_3(n.x(), n.y(), n.z(), -offset), std::back_inserter(polylines));
   out.reserve(polylines.size());

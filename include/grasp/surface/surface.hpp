@@ -75,8 +75,9 @@ struct SurfacePoint {
 /// halfedge structure is kept as a separate piece), but contains() and slice()
 /// only mean something for a closed one (contains() degrades gracefully: near the
 /// holes of an open mesh the winding number is fractional).
-/// Every const member may be called concurrently from several threads: all the
-/// trees are built in the constructor and queries only read.
+/// Every const member may be called concurrently from several threads: the face
+/// tree is built in the constructor and queries only read it; the slicer's tree of
+/// edges is built once, on the first slice() (std::call_once).
 class Surface {
  public:
   /// Copies the mesh and builds the trees.
