@@ -55,6 +55,13 @@ void add_finger_dimensions(const HandModel& h, ordered_json* j) {
   (*j)["contact_radius"] = h.contact_radius;
 }
 
+void add_frame_contract(const HandModel& h, ordered_json* j) {
+  (*j)["tcp_to_flange"] = h.tcp_to_flange;
+  (*j)["pregrasp_distance"] = h.pregrasp_distance;
+  (*j)["retreat_distance"] = h.retreat_distance;
+  (*j)["pregrasp_opening_margin"] = h.pregrasp_opening_margin;
+}
+
 }  // namespace
 
 HandModel parse_hand_json(const std::string& text, const std::string& source) {
@@ -101,6 +108,15 @@ HandModel parse_hand_json(const std::string& text, const std::string& source) {
   }
   if (const json* v = get("contact_radius"))
     h.contact_radius = read_double(*v, source, "contact_radius");
+  h.tcp_to_flange = h.palm_offset + 0.5 * h.palm_thickness;  // unless given
+  if (const json* v = get("tcp_to_flange"))
+    h.tcp_to_flange = read_double(*v, source, "tcp_to_flange");
+  if (const json* v = get("pregrasp_distance"))
+    h.pregrasp_distance = read_double(*v, source, "pregrasp_distance");
+  if (const json* v = get("retreat_distance"))
+    h.retreat_distance = read_double(*v, source, "retreat_distance");
+  if (const json* v = get("pregrasp_opening_margin"))
+    h.pregrasp_opening_margin = read_double(*v, source, "pregrasp_opening_margin");
   validate_hand(h, source);
   return h;
 }
@@ -115,6 +131,7 @@ std::string hand_to_json(const HandModel& h) {
   j["palm_radius"] = h.palm_radius;
   j["palm_thickness"] = h.palm_thickness;
   j["palm_offset"] = h.palm_offset;
+  add_frame_contract(h, &j);
   return j.dump(2) + "\n";
 }
 
@@ -138,6 +155,7 @@ ordered_json hand_json(const HandModel& h, int fingers) {
                                         {"thickness", h.palm_thickness},
                                         {"offset", h.palm_offset}}
                          : ordered_json(nullptr);
+  add_frame_contract(h, &j);
   return j;
 }
 

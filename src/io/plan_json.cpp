@@ -133,6 +133,39 @@ ordered_json capacity_json(const GraspAssessment& a, const PlanLoad& load) {
           {"mass", load.from_file ? ordered_json(nullptr) : num_json(a.capacity * load.mass)}};
 }
 
+// A frame's position, rotation as a quaternion and as a matrix (rows).
+ordered_json pose_json(const HandPose& p) {
+  const Eigen::Quaterniond& q = p.q_OH;
+  return {{"position", vec_json(p.p_OH)},
+          {"quaternion_xyzw", {num_json(q.x()), num_json(q.y()), num_json(q.z()), num_json(q.w())}},
+          {"matrix", matrix_json(p.R_OH)}};
+}
+
+// The same with its 4x4 homogeneous transform X_O? (rows; the last is 0 0 0 1).
+ordered_json frame_json(const HandPose& p) {
+  ordered_json j = pose_json(p);
+  ordered_json rows = ordered_json::array();
+  for (int r = 0; r < 3; ++r)
+    rows.push_back({num_json(p.R_OH(r, 0)), num_json(p.R_OH(r, 1)), num_json(p.R_OH(r, 2)),
+                    num_json(p.p_OH(r))});
+  rows.push_back({0.0, 0.0, 0.0, 1.0});
+  j["transform"] = rows;
+  return j;
+}
+
+void add_frames_json(const GraspFrames& f, ordered_json* j) {
+  (*j)["tcp"] = frame_json(f.tcp);
+  (*j)["flange"] = frame_json(f.flange);
+  (*j)["approach"] = vec_json(f.approach_O);
+  (*j)["pregrasp"] = {{"distance", num_json(f.pregrasp_distance)},
+                      {"tcp_position", vec_json(f.pregrasp_tcp_O)},
+                      {"flange_position", vec_json(f.pregrasp_flange_O)},
+                      {"opening", num_json(f.pregrasp_opening)}};
+  (*j)["retreat"] = {{"distance", num_json(f.retreat_distance)},
+                     {"direction", vec_json(f.retreat_direction_O)}};
+  (*j)["opening"] = num_json(f.opening);
+}
+
 ordered_json grasp_json(const PlannedGrasp& g, int rank, const MeshPlan& plan) {
   const GraspAssessment& a = g.assessment;
   ordered_json j;
@@ -151,11 +184,8 @@ ordered_json grasp_json(const PlannedGrasp& g, int rank, const MeshPlan& plan) {
   j["heuristic"] = heuristic_json(g);
   j["centroid"] = vec_json(g.forces.centroid_O);
   j["wrench_axis"] = wrench_axis_json(g.forces.axis);
-  const Eigen::Quaterniond& q = g.pose.q_OH;
-  j["pose"] = {
-      {"position", vec_json(g.pose.p_OH)},
-      {"quaternion_xyzw", {num_json(q.x()), num_json(q.y()), num_json(q.z()), num_json(q.w())}},
-      {"matrix", matrix_json(g.pose.R_OH)}};
+  j["pose"] = pose_json(g.pose);
+  add_frames_json(g.frames, &j);
   j["scale"] = num_json(g.forces.scale);
   ordered_json contacts = ordered_json::array();
   for (int i = 0; i < g.n; ++i) contacts.push_back(contact_json(g, i, plan.settings.sampler.mu));

@@ -69,6 +69,43 @@ HandPose hand_pose(const FingerPlacement* fingers, int n, const Vector3d& p_Ocom
 
 namespace {
 
+HandPose make_pose(const Vector3d& p_O, const Eigen::Matrix3d& R_O) {
+  HandPose pose;
+  pose.p_OH = p_O;
+  pose.R_OH = R_O;
+  pose.q_OH = Eigen::Quaterniond(R_O).normalized();
+  if (pose.q_OH.w() < 0) pose.q_OH.coeffs() *= -1.0;
+  return pose;
+}
+
+}  // namespace
+
+GraspFrames grasp_frames(const HandPose& pose, const FingerPlacement* fingers, int n,
+                         const HandModel& hand, const Wrench& load) {
+  GraspFrames f;
+  const Eigen::Matrix3d& R = pose.R_OH;
+  Eigen::Matrix3d R_OT;
+  R_OT.col(0) = -R.col(0);
+  R_OT.col(1) = R.col(1);
+  R_OT.col(2) = -R.col(2);  // a half turn about y_H: z_T points into the object
+  f.approach_O = R_OT.col(2);
+  f.tcp = make_pose(pose.p_OH, R_OT);
+  f.flange = make_pose(pose.p_OH - hand.tcp_to_flange * f.approach_O, R_OT);
+  f.pregrasp_distance = hand.pregrasp_distance;
+  f.pregrasp_tcp_O = f.tcp.p_OH - hand.pregrasp_distance * f.approach_O;
+  f.pregrasp_flange_O = f.flange.p_OH - hand.pregrasp_distance * f.approach_O;
+  f.retreat_distance = hand.retreat_distance;
+  const double force = load.force_O.norm();
+  f.retreat_direction_O = force > 0.0 ? Vector3d(load.force_O / force) : Vector3d(-f.approach_O);
+  if (n == 2) {
+    f.opening = (fingers[1].p_OC - fingers[0].p_OC).norm();
+    f.pregrasp_opening = std::min(hand.aperture, f.opening + 2.0 * hand.pregrasp_opening_margin);
+  }
+  return f;
+}
+
+namespace {
+
 // What every candidate's evaluation reads.
 struct EvaluationContext {
   const Surface& surface;
@@ -278,6 +315,8 @@ void rank(const EvaluationContext& ctx, std::vector<Evaluation>& evals,
   const auto t = Clock::now();
   parallel_for(grasps.size(), ctx.options.threads, [&](size_t k) {
     add_diagnostics(ctx, &grasps[k]);
+    grasps[k].frames = grasp_frames(grasps[k].pose, grasps[k].fingers.data(), grasps[k].n,
+                                    ctx.reach.hand(), ctx.load);
     add_epsilon(ctx, force_reference, &grasps[k]);
   });
   stats.seconds_refine += seconds_since(t);

@@ -54,6 +54,7 @@ HandModel hand_preset(const std::string& name) {
     h.palm_offset = 0.11;
     h.max_finger_force = 40.0;
     h.contact_radius = 0.0;
+    h.tcp_to_flange = 0.115;  // the palm's back face: 0.11 + 0.01 / 2
   } else if (name == "parallel-jaw") {
     // Two jaws; the palm sits above the jaw bases (0.0065 + 0.05 < 0.065).
     h.min_fingers = 2;
@@ -65,11 +66,19 @@ HandModel hand_preset(const std::string& name) {
     h.palm_offset = 0.07;
     h.max_finger_force = 70.0;
     h.contact_radius = 0.005;
+    h.tcp_to_flange = 0.075;  // the palm's back face: 0.07 + 0.01 / 2
   } else {
     throw std::invalid_argument("unknown hand preset '" + name +
                                 "'; the presets are: " + preset_list());
   }
   return h;
+}
+
+void require_non_negative(double x, const std::string& source, const char* field,
+                          const char* example) {
+  if (!std::isfinite(x) || x < 0.0)
+    fail(source, field,
+         "must be a finite length >= 0 in metres, got " + num(x) + "; use e.g. " + example);
 }
 
 void validate_hand(const HandModel& h, const std::string& source) {
@@ -101,6 +110,10 @@ void validate_hand(const HandModel& h, const std::string& source) {
     fail(source, "contact_radius",
          "must be in [0, finger_radius] = [0, " + num(h.finger_radius) + "] metres, got " +
              num(h.contact_radius) + "; use 0 for point contacts or e.g. 0.005 for soft pads");
+  require_positive(h.tcp_to_flange, source, "tcp_to_flange", "0.115");
+  require_non_negative(h.pregrasp_distance, source, "pregrasp_distance", "0.05");
+  require_non_negative(h.retreat_distance, source, "retreat_distance", "0.05");
+  require_non_negative(h.pregrasp_opening_margin, source, "pregrasp_opening_margin", "0.01");
 }
 
 const char* to_string(Rejection r) {

@@ -259,5 +259,59 @@ TEST(Planner, SoftPadsLetAPinchResistTheMomentAboutItsLine) {
   EXPECT_GT(twist, 0.0);  // the pads' torsion carries part of the twist
 }
 
+// The frame contract: the TCP at the contact centroid with z along the approach
+// (into the object), the flange behind it, the pre-grasp backed off along the
+// approach, the retreat against the weight, and for two fingers the jaw opening.
+void expect_frames(const PlanResult& r, const HandModel& hand, const Surface& surface) {
+  ASSERT_FALSE(r.grasps.empty());
+  for (const PlannedGrasp& g : r.grasps) {
+    const GraspFrames& f = g.frames;
+    const Eigen::Matrix3d& R = f.tcp.R_OH;
+    EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+    EXPECT_LT((f.tcp.q_OH.toRotationMatrix() - R).norm(), 1e-12);
+    EXPECT_GE(f.tcp.q_OH.w(), 0.0);
+    // TCP at the centroid, z_T = -z_H, y_T = y_H.
+    Vector3d centroid = Vector3d::Zero();
+    for (int i = 0; i < g.n; ++i) centroid += g.fingers[i].p_OC / g.n;
+    EXPECT_LT((f.tcp.p_OH - centroid).norm(), 1e-12);
+    EXPECT_LT((f.approach_O - R.col(2)).norm(), 1e-15);
+    EXPECT_LT((f.approach_O + g.pose.R_OH.col(2)).norm(), 1e-15);
+    EXPECT_LT((R.col(1) - g.pose.R_OH.col(1)).norm(), 1e-15);
+    // The flange: same orientation, tcp_to_flange back; it and the pre-grasp TCP
+    // are outside the object.
+    EXPECT_EQ(f.flange.R_OH, R);
+    EXPECT_NEAR((f.flange.p_OH - f.tcp.p_OH).dot(-f.approach_O), hand.tcp_to_flange, 1e-12);
+    EXPECT_LT((f.flange.p_OH - f.tcp.p_OH).cross(f.approach_O).norm(), 1e-12);
+    EXPECT_NEAR((f.pregrasp_tcp_O - f.tcp.p_OH).dot(-f.approach_O), hand.pregrasp_distance, 1e-12);
+    EXPECT_FALSE(surface.contains(f.flange.p_OH));
+    EXPECT_FALSE(surface.contains(f.pregrasp_flange_O));
+    // A weight along -z: lift along +z.
+    EXPECT_LT((f.retreat_direction_O - Vector3d::UnitZ()).norm(), 1e-15);
+    EXPECT_EQ(f.retreat_distance, hand.retreat_distance);
+    if (g.n == 2) {
+      EXPECT_NEAR(f.opening, (g.fingers[1].p_OC - g.fingers[0].p_OC).norm(), 1e-15);
+      EXPECT_LE(f.opening, hand.aperture);
+      EXPECT_GE(f.pregrasp_opening, f.opening);
+      EXPECT_LE(f.pregrasp_opening, hand.aperture);
+      // The closing direction: y_T from contact 0 to contact 1.
+      EXPECT_GT(R.col(1).dot(g.fingers[1].p_OC - g.fingers[0].p_OC), 0.0);
+    } else {
+      EXPECT_TRUE(std::isnan(f.opening));
+    }
+  }
+}
+
+TEST(Planner, EveryReturnedGraspHasATcpFlangePregraspAndRetreat) {
+  World three(testing::centered_box(Vector3d(0.06, 0.05, 0.08)), hand_preset("three-finger"));
+  const PlanResult r3 = plan_grasps(*three.surface, *three.reach, weight_at(0.3, Vector3d::Zero()),
+                                    Vector3d::Zero(), options(3, 300, 2));
+  expect_frames(r3, three.hand, *three.surface);
+  World jaw(testing::make_prism(48, 0.025, 0.08), hand_preset("parallel-jaw"));
+  const PlanResult r2 = plan_grasps(*jaw.surface, *jaw.reach, weight_at(0.2, Vector3d::Zero()),
+                                    Vector3d::Zero(), options(2, 300, 2));
+  expect_frames(r2, jaw.hand, *jaw.surface);
+}
+
 }  // namespace
 }  // namespace grasp

@@ -33,6 +33,10 @@ void expect_same_hand(const HandModel& a, const HandModel& b, const std::string&
   EXPECT_EQ(a.palm_offset, b.palm_offset);
   EXPECT_EQ(a.max_finger_force, b.max_finger_force);
   EXPECT_EQ(a.contact_radius, b.contact_radius);
+  EXPECT_EQ(a.tcp_to_flange, b.tcp_to_flange);
+  EXPECT_EQ(a.pregrasp_distance, b.pregrasp_distance);
+  EXPECT_EQ(a.retreat_distance, b.retreat_distance);
+  EXPECT_EQ(a.pregrasp_opening_margin, b.pregrasp_opening_margin);
 }
 
 TEST(HandPresets, HaveTheDocumentedValues) {
@@ -60,6 +64,14 @@ TEST(HandPresets, HaveTheDocumentedValues) {
   EXPECT_EQ(p.palm_offset, 0.07);
   EXPECT_EQ(p.max_finger_force, 70.0);
   EXPECT_EQ(p.contact_radius, 0.005);
+  // The flange at the back face of the palm; the same pre-grasp and retreat.
+  EXPECT_DOUBLE_EQ(t.tcp_to_flange, 0.115);
+  EXPECT_DOUBLE_EQ(p.tcp_to_flange, 0.075);
+  for (const HandModel* h : {&t, &p}) {
+    EXPECT_EQ(h->pregrasp_distance, 0.05);
+    EXPECT_EQ(h->retreat_distance, 0.05);
+    EXPECT_EQ(h->pregrasp_opening_margin, 0.01);
+  }
   for (const std::string& n : hand_preset_names()) {
     const HandModel h = hand_preset(n);
     EXPECT_EQ(h.name, n);
@@ -121,6 +133,10 @@ TEST(HandJson, MissingFieldsKeepDefaultsAndUnknownKeysAreIgnored) {
   want.finger_radius = 0.01;
   expect_same_hand(h, want, "h.json");
   expect_same_hand(parse_hand_json("{}", "e.json"), d, "e.json");
+  // Without tcp_to_flange the flange is the palm's back face, wherever the palm is.
+  const HandModel palm = parse_hand_json(R"({"palm_offset": 0.2, "palm_thickness": 0.02})", "p");
+  EXPECT_DOUBLE_EQ(palm.tcp_to_flange, 0.21);
+  EXPECT_EQ(parse_hand_json(R"({"tcp_to_flange": 0.3})", "f").tcp_to_flange, 0.3);
 }
 
 void expect_invalid(const std::string& text, const std::string& field) {
@@ -148,6 +164,11 @@ TEST(HandJson, InvalidFieldsAreNamed) {
   expect_invalid(R"({"max_finger_force": "strong"})", "max_finger_force: must be a number");
   expect_invalid(R"({"contact_radius": -0.001})", "contact_radius: must be in [0, finger_radius]");
   expect_invalid(R"({"contact_radius": 0.02, "finger_radius": 0.01})", "contact_radius:");
+  expect_invalid(R"({"tcp_to_flange": 0})", "tcp_to_flange: must be a positive");
+  expect_invalid(R"({"pregrasp_distance": -0.01})",
+                 "pregrasp_distance: must be a finite length >= 0");
+  expect_invalid(R"({"retreat_distance": "far"})", "retreat_distance: must be a number");
+  expect_invalid(R"({"pregrasp_opening_margin": -1})", "pregrasp_opening_margin:");
   expect_invalid(R"({"min_fingers": 1})", "min_fingers: must be in 2..5");
   expect_invalid(R"({"min_fingers": 6, "max_fingers": 6})", "min_fingers:");
   expect_invalid(R"({"min_fingers": 3.5})", "min_fingers: must be an integer");

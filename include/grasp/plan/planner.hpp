@@ -56,6 +56,29 @@ struct HandPose {
   Eigen::Quaterniond q_OH{Eigen::Quaterniond::Identity()};  ///< w >= 0
 };
 
+/// Where a robot puts the hand for a grasp, in the object frame O (the README's
+/// "Frames"). The TCP frame T has its origin at the contact centroid, z_T along
+/// the approach (into the object, = -z_H), y_T = y_H (for two fingers the closing
+/// direction, contact 0 to contact 1) and x_T = -x_H. The flange frame F has T's
+/// orientation, its origin tcp_to_flange back along -z_T (behind the palm).
+struct GraspFrames {
+  HandPose tcp;
+  HandPose flange;
+  Eigen::Vector3d approach_O{kNaN, kNaN, kNaN};  ///< unit: the way the hand moves in (z_T)
+  double pregrasp_distance{kNaN};                ///< [m]
+  /// The TCP before closing: pregrasp_distance back along the approach [m].
+  Eigen::Vector3d pregrasp_tcp_O{kNaN, kNaN, kNaN};
+  Eigen::Vector3d pregrasp_flange_O{kNaN, kNaN, kNaN};  ///< [m]
+  double retreat_distance{kNaN};                        ///< [m]
+  /// Unit: along the load force (lifting a held object against gravity), or back
+  /// out along -approach when the load has no force.
+  Eigen::Vector3d retreat_direction_O{kNaN, kNaN, kNaN};
+  /// Two fingers: the jaw opening at the grasp (the contacts' distance) and at the
+  /// pre-grasp (plus the margin per side, capped at the aperture) [m]; else NaN.
+  double opening{kNaN};
+  double pregrasp_opening{kNaN};
+};
+
 struct PlannedGrasp {
   int candidate{-1};  ///< index in the candidate list (the tie-break of the ranking)
   Strategy strategy{Strategy::kRandom};
@@ -72,6 +95,7 @@ struct PlannedGrasp {
   double suboptimality{kNaN};
   double score{0.0};  ///< ranking_score: tier first, in [0, 1]
   HandPose pose;
+  GraspFrames frames;  ///< set for the returned grasps
 
   /// Whether force_to_apply is the refinement's optimum (else the paper's forces).
   bool applies_optimal() const { return applied.feasible; }
@@ -109,6 +133,10 @@ struct PlanResult {
 /// The hand frame for contacts with a given centre of mass and load.
 HandPose hand_pose(const FingerPlacement* fingers, int n, const Eigen::Vector3d& p_Ocom,
                    const Wrench& load);
+
+/// The TCP, flange, pre-grasp and retreat of a grasp whose hand frame is `pose`.
+GraspFrames grasp_frames(const HandPose& pose, const FingerPlacement* fingers, int n,
+                         const HandModel& hand, const Wrench& load);
 
 /// Plans grasps with reach.hand()'s finger-force limit and contact model. The
 /// result is the same for every thread count.

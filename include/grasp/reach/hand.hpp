@@ -52,6 +52,21 @@ struct HandModel {
   /// contacts are soft fingers: each can also resist a torque about its normal of
   /// up to (2/3) mu contact_radius times its normal force. 0: point contacts.
   double contact_radius{0.0};
+
+  // The frame contract (what a robot needs to execute a grasp; see the README's
+  // "Frames"): the tool centre point (TCP) is the contact centroid, its z axis the
+  // approach direction, into the object; the flange (the robot's mounting face) is
+  // behind it along the approach.
+  /// Distance from the TCP back to the flange along the approach [m], > 0. Hand
+  /// files without it get the back face of the palm: palm_offset + palm_thickness / 2.
+  double tcp_to_flange{0.095};
+  /// How far back along the approach the TCP waits, opened, before it closes [m], >= 0.
+  double pregrasp_distance{0.05};
+  /// How far the hand lifts the object after closing, against the load [m], >= 0.
+  double retreat_distance{0.05};
+  /// Two fingers: how much wider than the contacts' distance each jaw opens at the
+  /// pre-grasp, per side [m], >= 0 (the opening is capped at the aperture).
+  double pregrasp_opening_margin{0.01};
 };
 
 /// The shipped presets (also in hands/NAME.json, same values):
@@ -61,14 +76,16 @@ struct HandModel {
 ///  - "parallel-jaw": 2 fingers, r 0.006, length 0.05, aperture 0.085, palm radius
 ///    0.03, thickness 0.01, offset 0.07, max_finger_force 70 N, soft pads
 ///    (contact_radius 0.005).
-/// Both keep clearance 0.0005. @throws std::invalid_argument for other names,
-/// listing the presets.
+/// Both keep clearance 0.0005; tcp_to_flange is the back face of the palm (0.115 and
+/// 0.075), pregrasp_distance and retreat_distance 0.05, pregrasp_opening_margin
+/// 0.01. @throws std::invalid_argument for other names, listing the presets.
 HandModel hand_preset(const std::string& name);
 /// Names of the shipped presets.
 std::vector<std::string> hand_preset_names();
 /// Checks every field (positive lengths, 2 <= min_fingers <= max_fingers <= 5,
 /// 0 < clearance <= finger_radius, max_finger_force > 0, 0 <= contact_radius <=
-/// finger_radius, a non-empty name).
+/// finger_radius, tcp_to_flange > 0, the pre-grasp and retreat distances and the
+/// opening margin >= 0, a non-empty name).
 /// @throws std::invalid_argument "SOURCE: field: what is wrong, how to fix".
 void validate_hand(const HandModel& hand, const std::string& source);
 /// Why a placement was rejected.
