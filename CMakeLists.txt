@@ -72,6 +72,21 @@ target_link_libraries(grasp_core
   PUBLIC Eigen3::Eigen Threads::Threads grasp_warnings
   PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} ${QHULL_R_LIBRARY} assimp::assimp OpenSSL::Crypto gmp mpfr
           pugixml::pugixml PkgConfig::MINIZIP)
+# The viewer's pages embed three.js (Debian's libjs-three) and src/io/viewer/:
+# generated into one source at configure time, re-run when those files change.
+find_file(GRASP_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(GRASP_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+          NO_DEFAULT_PATH REQUIRED)
+set(GRASP_VIEWER_INPUTS ${GRASP_THREE_JS} ${GRASP_ORBIT_JS}
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/io/viewer/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/src/io/viewer/viewer.css)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GRASP_VIEWER_INPUTS})
+include(cmake/embed_viewer_assets.cmake)
+set(GRASP_VIEWER_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.cpp)
+grasp_embed_viewer_assets(${GRASP_VIEWER_ASSETS} ${GRASP_VIEWER_INPUTS})
+target_sources(grasp_core PRIVATE ${GRASP_VIEWER_ASSETS})
+# ISO C++ only promises 65536-character literals; g++ takes these (850 kB) fine.
+set_source_files_properties(${GRASP_VIEWER_ASSETS} PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings")
+
 # sqrt without errno lets g++ vectorize the solver's loops.
 file(GLOB GRASP_SOLVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/solve/*.cpp)
 set_source_files_properties(${GRASP_SOLVE_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs what grasp needs to build and test, from Debian 12 packages.
+# Installs what grasp needs to build and test, from Debian 12 packages
+# (libjs-three: three.js, embedded in `grasp view`'s pages at build time;
+# chromium: the viewer's test renders the page in a real, headless browser).
 # Idempotent: packages already present are skipped, and nothing runs apt when
 # everything is there.
 set -euo pipefail
@@ -9,6 +11,7 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libglpk-dev libssl-dev
   libassimp-dev libcgal-dev libfcl-dev libminizip-dev libpugixml-dev pkgconf libqhull-dev
   libgtest-dev libbenchmark-dev
+  libjs-three chromium
 )
 
 missing=()

@@ -30,6 +30,7 @@ struct Command {
 Command add_solve_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_batch_command(CLI::App& app);
+Command add_view_command(CLI::App& app);
 
 // Writes text to standard output ("" or "-") or atomically to the file.
 // @throws OutputError.

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 #include "cli/plan_options.hpp"
 #include "grasp/io/json_io.hpp"
 #include "grasp/io/plan_json.hpp"
+#include "grasp/io/viewer.hpp"
 #include "grasp/plan/plan_mesh.hpp"
 
 namespace grasp::cli {
@@ -17,12 +19,18 @@ namespace {
 struct PlanCommandArgs {
   PlanArgs plan;
   std::string output;
+  std::string html;
 };
 
 int run_plan(const PlanCommandArgs& args) {
   const MeshPlan plan = plan_mesh(build_request(args.plan));
   for (const std::string& w : plan.warnings) std::cerr << "grasp: warning: " << w << "\n";
-  emit(dump_pretty(plan_json(plan)), args.output);
+  const std::string text = dump_pretty(plan_json(plan));
+  emit(text, args.output);
+  if (!args.html.empty()) {  // the same page as grasp view on the JSON
+    std::vector<std::string> warnings;
+    emit(plan_viewer_html(viewer_item_from_plan(text, plan.mesh.file, &warnings)), args.html);
+  }
   if (plan.holds()) return kExitOk;
   std::cerr << "grasp: " << plan.mesh.file << ": " << why_none(plan) << "\n";
   return kExitNoAnswer;
@@ -37,6 +45,8 @@ Command add_plan_command(CLI::App& app) {
   cmd->add_option("mesh", args->plan.request.mesh_path, "Mesh file")->required();
   cmd->add_option("-o,--output", args->output,
                   "Write the JSON here (atomically) instead of standard output");
+  cmd->add_option("--html", args->html,
+                  "Also write the page grasp view makes of the plan here (self-contained HTML)");
   add_plan_options(cmd, &args->plan, /*with_threads=*/true);
   return {cmd, [args] { return run_plan(*args); }};
 }
