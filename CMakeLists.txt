@@ -133,10 +133,12 @@ if(GRASP_BUILD_TESTS)
   gtest_discover_tests(grasp_alloc_tests DISCOVERY_TIMEOUT 60)
 
   # End-to-end tests of the executable: exit codes, messages, atomic output.
-  foreach(cli solve plan batch)
+  foreach(cli solve plan batch view)
     add_test(NAME cli_${cli} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_${cli}_test.sh
              $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+  # The viewer's browser checks skip (77) only where Chromium is missing.
+  set_tests_properties(cli_view PROPERTIES SKIP_RETURN_CODE 77)
   # The README's library example, built and run.
   add_executable(plan_api_example examples/plan_api.cpp)
   target_link_libraries(plan_api_example PRIVATE grasp_core nlohmann_json::nlohmann_json)

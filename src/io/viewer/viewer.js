@@ -7,7 +7,9 @@
 // The page reports its state in <body data-...> for tests and scripts:
 //   data-state = "ready" | "error", data-error = the message,
 //   plan: data-grasps, data-selected (rank), data-contacts, data-triangles;
-//   gallery: data-items, data-rendered, data-errors.
+//   gallery: data-items, data-rendered, data-errors;
+//   both: data-resources, how many resources the page loaded from elsewhere (the
+//   Resource Timing API; 0 for a self-contained page) and data-resource-list.
 (function () {
   "use strict";
   const body = document.body;
@@ -330,7 +332,6 @@
     select(0);
     body.dataset.grasps = grasps.length;
     body.dataset.triangles = item.mesh.triangle_count;
-    body.dataset.state = "ready";
   }
 
   // ---------------------------------------------------------------------------
@@ -389,7 +390,16 @@
     body.dataset.items = items.length;
     body.dataset.rendered = rendered;
     body.dataset.errors = errors;
-    body.dataset.state = "ready";
+  }
+
+  // Anything the page fetched (scripts, images, XHR, fetch), data: URLs aside.
+  function reportResources() {
+    const names = performance
+      .getEntriesByType("resource")
+      .map((e) => e.name)
+      .filter((n) => !n.startsWith("data:"));
+    body.dataset.resources = names.length;
+    body.dataset.resourceList = names.join(" ");
   }
 
   try {
@@ -397,6 +407,13 @@
     if (!data || !data.items) throw new Error("the page has no data");
     if (data.mode === "gallery") viewGallery(data.items);
     else viewPlan(data.items[0]);
+    // Ready once everything the page holds has loaded, with what it fetched counted.
+    const ready = () => {
+      reportResources();
+      if (body.dataset.state !== "error") body.dataset.state = "ready";
+    };
+    if (document.readyState === "complete") ready();
+    else window.addEventListener("load", ready);
   } catch (e) {
     fail(e && e.message ? e.message : String(e));
   }
