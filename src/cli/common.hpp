@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
+#include "grasp/io/moveit.hpp"
 #include "grasp/solve/force_distribution.hpp"
 
 namespace grasp::cli {
@@ -31,6 +32,9 @@ Command add_solve_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_batch_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
+// --frame-id and --opening-joint (export, and plan --moveit).
+void add_moveit_options(CLI::App* cmd, MoveItOptions* o);
 
 // Writes text to standard output ("" or "-") or atomically to the file.
 // @throws OutputError.

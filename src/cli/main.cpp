@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "grasp 0.1.0");
   app.require_subcommand(1);
   const std::vector<Command> commands{add_solve_command(app), add_plan_command(app),
-                                      add_batch_command(app), add_view_command(app)};
+                                      add_batch_command(app), add_view_command(app),
+                                      add_export_command(app)};
   return mapping_exceptions([&] { return parse_and_run(app, commands, argc, argv); });
 }

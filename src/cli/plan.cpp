@@ -9,6 +9,7 @@
 #include "cli/common.hpp"
 #include "cli/plan_options.hpp"
 #include "grasp/io/json_io.hpp"
+#include "grasp/io/moveit.hpp"
 #include "grasp/io/plan_json.hpp"
 #include "grasp/io/viewer.hpp"
 #include "grasp/plan/plan_mesh.hpp"
@@ -20,6 +21,8 @@ struct PlanCommandArgs {
   PlanArgs plan;
   std::string output;
   std::string html;
+  std::string moveit;
+  MoveItOptions moveit_options;
 };
 
 int run_plan(const PlanCommandArgs& args) {
@@ -31,6 +34,8 @@ int run_plan(const PlanCommandArgs& args) {
     std::vector<std::string> warnings;
     emit(plan_viewer_html(viewer_item_from_plan(text, plan.mesh.file, &warnings)), args.html);
   }
+  if (!args.moveit.empty())
+    emit(moveit_grasps_yaml(text, plan.mesh.file, args.moveit_options), args.moveit);
   if (plan.holds()) return kExitOk;
   std::cerr << "grasp: " << plan.mesh.file << ": " << why_none(plan) << "\n";
   return kExitNoAnswer;
@@ -47,6 +52,9 @@ Command add_plan_command(CLI::App& app) {
                   "Write the JSON here (atomically) instead of standard output");
   cmd->add_option("--html", args->html,
                   "Also write the page grasp view makes of the plan here (self-contained HTML)");
+  cmd->add_option("--moveit", args->moveit,
+                  "Also write the grasps as MoveIt's moveit_msgs/Grasp (YAML) here");
+  add_moveit_options(cmd, &args->moveit_options);
   add_plan_options(cmd, &args->plan, /*with_threads=*/true);
   return {cmd, [args] { return run_plan(*args); }};
 }
