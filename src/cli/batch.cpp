@@ -33,6 +33,7 @@ struct BatchArgs {
   int threads{0};  // 0: not given
   bool resume{false};
   bool overwrite{false};
+  bool quiet{false};
 };
 
 std::atomic<int> g_signal{0};
@@ -68,7 +69,12 @@ void refuse_existing_output(const BatchArgs& b) {
         b.output + ": exists; use --resume to complete it or --overwrite to start again");
 }
 
-void print_summary(const BatchSummary& s, const Shard& shard) {
+void print_summary(const BatchSummary& s, const Shard& shard, bool quiet) {
+  if (quiet) {  // the failures only: every record keeps its warnings and errors
+    for (const auto& [cause, n] : s.failures_by_cause)
+      std::cerr << "grasp batch: failed: " << n << " x " << cause << "\n";
+    return;
+  }
   std::cerr << "grasp batch: " << s.objects << " objects (" << s.resumed << " resumed), " << s.ok
             << " ok, " << s.failed << " failed, " << s.grasps << " grasps, " << s.seconds << " s";
   if (shard.count > 1) std::cerr << ", shard " << shard.index << "/" << shard.count;
@@ -94,13 +100,13 @@ int run_batch_command(const BatchArgs& b) {
   options.resume = b.resume;
   options.threads = b.threads > 0 ? b.threads : threads_from_environment();
 
-  Progress progress(b.progress);
+  Progress progress(b.quiet ? ProgressMode::kNone : b.progress);
   stop_on_signals();
   const BatchSummary s = run_batch(
       meshes, options, g_stop,
       [&progress](const BatchRecord& r, const BatchSummary& t) { progress.update(r, t); });
   progress.finish();
-  print_summary(s, shard);
+  print_summary(s, shard, b.quiet);
   write_reports(b, s);
   if (s.interrupted) return 128 + (g_signal ? g_signal.load() : SIGINT);
   return s.failed == 0 ? kExitOk : kExitNoAnswer;
@@ -117,6 +123,9 @@ void add_batch_options(CLI::App* cmd, BatchArgs* b) {
   add_names_option(cmd, "--progress", b->progress, progress_mode_names(),
                    "none, bar or jsonl (default: bar on a terminal)");
   cmd->add_option("--summary", b->summary, "Write the summary as JSON here");
+  cmd->add_flag("--quiet,-q", b->quiet,
+                "No progress and no summary on stderr, only the failures (the records keep "
+                "every warning)");
   cmd->add_option("--csv", b->csv, "Write one CSV row per object here");
   // Each object is planned on one thread; --threads is the count of objects at once.
   add_plan_options(cmd, &b->plan, /*with_threads=*/false);

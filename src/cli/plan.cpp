@@ -8,6 +8,7 @@
 
 #include "cli/common.hpp"
 #include "cli/plan_options.hpp"
+#include "cli/summary.hpp"
 #include "grasp/io/json_io.hpp"
 #include "grasp/io/moveit.hpp"
 #include "grasp/io/plan_json.hpp"
@@ -23,13 +24,19 @@ struct PlanCommandArgs {
   std::string html;
   std::string moveit;
   MoveItOptions moveit_options;
+  OutputStyle style;
 };
 
 int run_plan(const PlanCommandArgs& args) {
   const MeshPlan plan = plan_mesh(build_request(args.plan));
-  for (const std::string& w : plan.warnings) std::cerr << "grasp: warning: " << w << "\n";
+  print_warnings(plan.warnings, args.style.verbosity());
   const std::string text = dump_pretty(plan_json(plan));
-  emit(text, args.output);
+  if (wants_summary(args.style, args.output)) {
+    std::cout << plan_summary(plan, args.style.verbosity());
+    if (!args.output.empty() && args.output != "-") emit(text, args.output);
+  } else {
+    emit(text, args.output);
+  }
   if (!args.html.empty()) {  // the same page as grasp view on the JSON
     std::vector<std::string> warnings;
     emit(plan_viewer_html(viewer_item_from_plan(text, plan.mesh.file, &warnings)), args.html);
@@ -55,6 +62,7 @@ Command add_plan_command(CLI::App& app) {
   cmd->add_option("--moveit", args->moveit,
                   "Also write the grasps as MoveIt's moveit_msgs/Grasp (YAML) here");
   add_moveit_options(cmd, &args->moveit_options);
+  add_output_style_options(cmd, &args->style);
   add_plan_options(cmd, &args->plan, /*with_threads=*/true);
   return {cmd, [args] { return run_plan(*args); }};
 }

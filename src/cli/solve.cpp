@@ -1,4 +1,5 @@
 // grasp solve: the finger forces for given contacts and a load, JSON in and out.
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -6,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
+#include "cli/summary.hpp"
 #include "grasp/io/json_io.hpp"
 #include "grasp/solve/force_distribution.hpp"
 #include "grasp/solve/optimal.hpp"
@@ -22,6 +24,7 @@ struct SolveArgs {
   OptimalOptions lp_options;
   Solver solver{Solver::kKw};
   bool compare{false};
+  OutputStyle style;
 };
 
 // The LP baseline; its input errors name the problem file.
@@ -67,7 +70,13 @@ int run_solve(const SolveArgs& args) {
     out["optimal"] = to_json(lp, problem.contacts);
     out["comparison"] = comparison_json(d, static_cast<int>(problem.contacts.size()), lp);
   }
-  emit(dump_pretty(out), args.output);
+  const std::string text = dump_pretty(out);
+  if (wants_summary(args.style, args.output)) {
+    std::cout << solve_summary(problem, d, source);
+    if (!args.output.empty() && args.output != "-") emit(text, args.output);
+  } else {
+    emit(text, args.output);
+  }
   return d.feasible ? kExitOk : kExitNoAnswer;
 }
 
@@ -92,6 +101,7 @@ void add_solve_options(CLI::App* cmd, SolveArgs* a) {
                   "Sides of the LP's linearised friction cones")
       ->check(CLI::Range(3, 4096))
       ->default_str("8");
+  add_output_style_options(cmd, &a->style);
 }
 
 }  // namespace

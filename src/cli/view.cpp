@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/common.hpp"
+#include "cli/summary.hpp"
 #include "grasp/io/json_io.hpp"
 #include "grasp/io/viewer.hpp"
 
@@ -30,7 +31,7 @@ int run_view(const ViewArgs& args) {
   } else {
     html = plan_viewer_html(viewer_item_from_plan(text, args.input, &warnings));
   }
-  for (const std::string& w : warnings) std::cerr << "grasp: warning: " << w << "\n";
+  print_warnings(warnings, Verbosity::kNormal);
   emit(html, args.output);
   return kExitOk;
 }

@@ -76,7 +76,7 @@ struct PlanLoad {
 /// in result.stats, summed over threads).
 struct PlanTimings {
   double load{0};     ///< reading, checking and orienting the mesh
-  double surface{0};  ///< the CGAL and FCL search structures
+  double surface{0};  ///< the surface's search structures (one CGAL AABB tree)
   double total{0};
 };
 
