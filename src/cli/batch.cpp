@@ -52,6 +52,29 @@ void stop_on_signals() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+// Whether two paths name the same file, existing or not ("" names none).
+bool same_file(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return false;
+  std::error_code ec;
+  const auto resolved = [&ec](const std::string& p) {
+    return std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec)
+        .lexically_normal();
+  };
+  return resolved(a) == resolved(b);
+}
+
+// The outputs must be three different files: else one would overwrite another.
+void refuse_colliding_outputs(const std::string& output, const std::string& csv,
+                              const std::string& summary) {
+  if (same_file(output, csv) || same_file(output, summary))
+    throw std::invalid_argument(output + ": -o and --" +
+                                std::string(same_file(output, csv) ? "csv" : "summary") +
+                                " name the same file; give each its own path");
+  if (same_file(csv, summary))
+    throw std::invalid_argument(csv +
+                                ": --csv and --summary name the same file; give each its own path");
+}
+
 // The meshes named by the arguments and --list, expanded. @throws std::invalid_argument.
 std::vector<std::string> all_meshes(const BatchArgs& b) {
   std::vector<std::string> inputs = b.inputs;
@@ -59,10 +82,20 @@ std::vector<std::string> all_meshes(const BatchArgs& b) {
     for (const std::string& line : read_list_file(b.list)) inputs.push_back(line);
   if (inputs.empty())
     throw std::invalid_argument("batch: give mesh files or folders, or --list FILE");
-  return collect_meshes(inputs);
+  // The run's own outputs are never inputs (an output named .stl in an input folder
+  // would be read back as a mesh on --resume).
+  std::vector<std::string> meshes;
+  for (std::string& m : collect_meshes(inputs))
+    if (!same_file(m, b.output) && !same_file(m, b.csv) && !same_file(m, b.summary))
+      meshes.push_back(std::move(m));
+  return meshes;
 }
 
 void refuse_existing_output(const BatchArgs& b) {
+  refuse_colliding_outputs(b.output, b.csv, b.summary);
+  if (b.resume && b.overwrite)
+    throw std::invalid_argument(
+        "--resume keeps the output's records and --overwrite starts it again: give one of them");
   std::error_code ec;
   if (!b.resume && !b.overwrite && std::filesystem::exists(b.output, ec))
     throw std::invalid_argument(

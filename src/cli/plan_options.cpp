@@ -135,9 +135,10 @@ void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
 
 void add_sampling_options(CLI::App* cmd, PlanArgs* a) {
   PlanOptions& p = a->request.plan;
-  cmd->add_option("--fingers", p.sampler.fingers, "Number of fingers, 2 to 5")
-      ->check(CLI::Range(2, 5))
-      ->default_str("3");
+  a->fingers_option = cmd->add_option("--fingers", p.sampler.fingers,
+                                      "Number of fingers, 2 to 5 (default 3, or the --hand's)")
+                          ->check(CLI::Range(2, 5))
+                          ->default_str("3");
   cmd->add_option("--candidates", p.sampler.candidates, "Candidate contact sets to make")
       ->check(CLI::Range(1, 10'000'000))
       ->default_str("1000");
@@ -216,7 +217,13 @@ PlanRequest build_request(const PlanArgs& args) {
     req.load = read_load_file(args.load);
     req.load_source = args.load;
   }
-  if (!args.hand.empty()) req.hand = load_hand(args.hand);
+  if (!args.hand.empty()) {
+    req.hand = load_hand(args.hand);
+    int& n = req.plan.sampler.fingers;
+    const bool given = args.fingers_option != nullptr && args.fingers_option->count() > 0;
+    if (!given && (n < req.hand->min_fingers || n > req.hand->max_fingers))
+      n = req.hand->min_fingers;
+  }
   return req;
 }
 

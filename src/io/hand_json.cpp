@@ -1,7 +1,9 @@
 #include "grasp/io/hand_json.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -46,6 +48,63 @@ bool read_bool(const json& j, const std::string& source, const char* field) {
   return j.get<bool>();
 }
 
+// The fields a hand file may have, as hand_to_json writes them.
+const char* const kHandFields[] = {"name",
+                                   "min_fingers",
+                                   "max_fingers",
+                                   "finger_radius",
+                                   "finger_length",
+                                   "aperture",
+                                   "clearance",
+                                   "max_finger_force",
+                                   "contact_radius",
+                                   "has_palm",
+                                   "palm_radius",
+                                   "palm_thickness",
+                                   "palm_offset",
+                                   "tcp_to_flange",
+                                   "pregrasp_distance",
+                                   "retreat_distance",
+                                   "pregrasp_opening_margin"};
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// A key hand files do not have is a typo or a misunderstanding: refuse it, with
+// the nearest field's name when one is close.
+void refuse_unknown_fields(const json& j, const std::string& source) {
+  for (const auto& item : j.items()) {
+    bool known = false;
+    std::string nearest;
+    std::size_t best = 4;  // suggest within three edits
+    for (const char* f : kHandFields) {
+      known = known || item.key() == f;
+      const std::size_t d = edit_distance(item.key(), f);
+      if (d < best) {
+        best = d;
+        nearest = f;
+      }
+    }
+    if (known) continue;
+    fail(source, item.key(),
+         "not a hand field" +
+             (nearest.empty() ? std::string("") : "; did you mean " + nearest + "?") +
+             " (the fields are those of hands/three-finger.json)");
+  }
+}
+
 void add_finger_dimensions(const HandModel& h, ordered_json* j) {
   (*j)["finger_radius"] = h.finger_radius;
   (*j)["finger_length"] = h.finger_length;
@@ -77,6 +136,11 @@ HandModel parse_hand_json(const std::string& text, const std::string& source) {
                                 ": must be a JSON object {\"name\": ..., "
                                 "\"finger_radius\": ...}, got " +
                                 type_of(j));
+  if (j.empty())
+    throw std::invalid_argument(source +
+                                ": an empty hand file; give the hand's fields, as in "
+                                "hands/three-finger.json");
+  refuse_unknown_fields(j, source);
   HandModel h;
   auto get = [&](const char* key) -> const json* {
     const auto it = j.find(key);

@@ -89,7 +89,8 @@ void one_grasp(std::ostringstream& y, const json& g, std::size_t k, double max_f
   vec_check(position, at + "flange.position", source);
   vec_check(approach, at + "approach", source);
   vec_check(field(retreat, "direction", at + "retreat.", source), at + "retreat.direction", source);
-  if (!q.is_array() || q.size() != 4)
+  if (!q.is_array() || q.size() != 4 || !q[0].is_number() || !q[1].is_number() ||
+      !q[2].is_number() || !q[3].is_number())
     not_a_plan(source, at + "flange.quaternion_xyzw: not 4 numbers");
   y << "- id: " << quoted("grasp_" + std::to_string(k + 1)) << "\n";
   posture(y, "pre_grasp_posture", field(pregrasp, "opening", at + "pregrasp.", source), o);

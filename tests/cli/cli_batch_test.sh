@@ -134,5 +134,17 @@ same full.jsonl torn.jsonl && ok || bad "resume with a torn last line"
 printf 'data/a/box.obj\n# comment\n\ndata/a/mug.obj\n' | "$grasp" batch --list - -o list.jsonl "${opts[@]}" 2>/dev/null
 [ "$(wc -l <list.jsonl)" = 2 ] && ok || bad "--list -"
 
+# Outputs that would clobber each other, or the run reading its own output.
+"$grasp" batch data/a -o clash.jsonl --csv clash.jsonl "${opts[@]}" 2>err >/dev/null
+[ $? = 2 ] && grep -q "name the same file" err && [ ! -e clash.jsonl ] && ok || bad "-o = --csv: $(cat err)"
+"$grasp" batch data/a -o clash.jsonl --summary ./clash.jsonl "${opts[@]}" 2>err >/dev/null
+[ $? = 2 ] && grep -q "name the same file" err && ok || bad "-o = --summary: $(cat err)"
+"$grasp" batch data/a -o list.jsonl --resume --overwrite "${opts[@]}" 2>err >/dev/null
+[ $? = 2 ] && grep -q "give one of them" err && ok || bad "--resume --overwrite: $(cat err)"
+mkdir -p own && cp "$root/meshes/box.obj" own/
+"$grasp" batch own -o own/result.stl "${opts[@]}" --progress none 2>/dev/null
+"$grasp" batch own -o own/result.stl --resume "${opts[@]}" --progress none 2>err
+[ "$(wc -l <own/result.stl)" = 1 ] && ok || bad "the run read its own output as a mesh: $(cat err)"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -162,5 +162,16 @@ run "output file" 0 "" plan "$root/meshes/box.obj" --candidates 50 -o "$tmp/keep
 validate "$tmp/keep.json" && ok || bad "-o output does not validate"
 ls "$tmp" | grep -q '\.tmp\.' && bad "temporary file left behind" || ok
 
+# --hand alone takes its own finger count; with a --fingers it does not take, a clear error.
+"$grasp" plan "$root/meshes/box.obj" --hand parallel-jaw --candidates 100 -o "$tmp/jaw.json" 2>"$tmp/err"
+"$py" -c "import json,sys; assert json.load(open(sys.argv[1]))['settings']['fingers'] == 2" "$tmp/jaw.json" &&
+  ok || bad "--hand parallel-jaw alone: $(cat "$tmp/err")"
+run "jaw with three fingers" 2 "hand 'parallel-jaw' takes 2 to 2 fingers" plan "$root/meshes/box.obj" --hand parallel-jaw --fingers 3
+# A hand file with a typo, or nothing in it, is refused with the field named.
+sed 's/"finger_radius"/"finger_radus"/' "$root/hands/three-finger.json" >"$tmp/typo.json"
+run "hand typo" 2 "finger_radus: not a hand field; did you mean finger_radius?" plan "$root/meshes/box.obj" --hand "$tmp/typo.json"
+echo '{}' >"$tmp/empty_hand.json"
+run "empty hand" 2 "an empty hand file" plan "$root/meshes/box.obj" --hand "$tmp/empty_hand.json"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

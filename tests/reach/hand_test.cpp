@@ -124,15 +124,13 @@ TEST(HandJson, WritesWhatItReads) {
   expect_same_hand(parse_hand_json(hand_to_json(odd), "odd"), odd, "odd");
 }
 
-TEST(HandJson, MissingFieldsKeepDefaultsAndUnknownKeysAreIgnored) {
+TEST(HandJson, MissingFieldsKeepDefaultsAndUnknownKeysAreRefused) {
   const HandModel d;
-  const HandModel h =
-      parse_hand_json(R"({"finger_radius": 0.01, "colour": "red", "x": {}})", "h.json");
+  const HandModel h = parse_hand_json(R"({"finger_radius": 0.01})", "h.json");
   EXPECT_EQ(h.finger_radius, 0.01);
   HandModel want = d;
   want.finger_radius = 0.01;
   expect_same_hand(h, want, "h.json");
-  expect_same_hand(parse_hand_json("{}", "e.json"), d, "e.json");
   // Without tcp_to_flange the flange is the palm's back face, wherever the palm is.
   const HandModel palm = parse_hand_json(R"({"palm_offset": 0.2, "palm_thickness": 0.02})", "p");
   EXPECT_DOUBLE_EQ(palm.tcp_to_flange, 0.21);
@@ -179,6 +177,10 @@ TEST(HandJson, InvalidFieldsAreNamed) {
   expect_invalid(R"({"name": ""})", "name:");
   expect_invalid(R"([1, 2])", "must be a JSON object");
   expect_invalid(R"({"finger_radius": 0.01,})", "not valid JSON");
+  expect_invalid(R"({"finger_radus": 0.01})",
+                 "finger_radus: not a hand field; did you mean finger_radius?");
+  expect_invalid(R"({"colour": "red"})", "colour: not a hand field (the fields are");
+  expect_invalid(R"({})", "an empty hand file");
 }
 
 TEST(HandJson, LoadHandTakesPresetNamesAndFilePaths) {
