@@ -7,7 +7,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make python3 python3-jsonschema parallel
+  cmake g++ make python3 python3-jsonschema python3-yaml parallel
   libeigen3-dev libcli11-dev nlohmann-json3-dev libglpk-dev libssl-dev
   libassimp-dev libcgal-dev libfcl-dev libminizip-dev libpugixml-dev pkgconf libqhull-dev
   libgtest-dev libbenchmark-dev
