@@ -3,7 +3,8 @@
 # interleaved run by run so both see the same machine: wall time of each
 # `grasp plan` process (load to JSON written), median of the repeats per object,
 # and the ratio of the summed medians NEW / OLD. Checks that both builds return the
-# same grasps (the JSON without its timings).
+# same grasps (the JSON without its timings, and without the fields only the new
+# build writes).
 #   bash bench/ycb_speedup.sh OLD/grasp NEW/grasp [repeats]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -24,10 +25,18 @@ def run(binary, mesh, out):
                    stderr=subprocess.DEVNULL, check=False)
     return time.perf_counter() - t
 
-def answer(path):
+def load(path):
     d = json.load(open(path))
     d.get("stats", {}).pop("seconds", None)  # the rest of stats (rejections...) must agree
-    return json.dumps(d, sort_keys=True)
+    return d
+
+def only(new, old):
+    """new without the fields old lacks (a newer build may add fields, as issue 10 did)."""
+    if isinstance(new, dict) and isinstance(old, dict):
+        return {k: only(v, old[k]) for k, v in new.items() if k in old}
+    if isinstance(new, list) and isinstance(old, list) and len(new) == len(old):
+        return [only(a, b) for a, b in zip(new, old)]
+    return new
 
 print(f"{'object':22s} {'old_s':>8s} {'new_s':>8s} {'new/old':>8s} same_grasps")
 sums = {"old": 0.0, "new": 0.0}
@@ -36,7 +45,8 @@ for mesh in sorted(glob.glob(os.path.join(ycb, "*.obj"))):
     for _ in range(repeats):
         for which, binary in (("old", old), ("new", new)):
             times[which].append(run(binary, mesh, f"{tmp}/{which}.json"))
-    same = answer(f"{tmp}/old.json") == answer(f"{tmp}/new.json")
+    a, b = load(f"{tmp}/old.json"), load(f"{tmp}/new.json")
+    same = only(b, a) == a
     med = {k: statistics.median(v) for k, v in times.items()}
     for k in sums:
         sums[k] += med[k]
