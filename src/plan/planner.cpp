@@ -28,12 +28,23 @@ struct Evaluation {
 
 }  // namespace
 
+namespace {
+
+HandPose make_pose(const Vector3d& p_O, const Eigen::Matrix3d& R_O) {
+  HandPose pose;
+  pose.p_OH = p_O;
+  pose.R_OH = R_O;
+  pose.q_OH = Eigen::Quaterniond(R_O).normalized();
+  if (pose.q_OH.w() < 0) pose.q_OH.coeffs() *= -1.0;
+  return pose;
+}
+
+}  // namespace
+
 HandPose hand_pose(const FingerPlacement* fingers, int n, const Vector3d& p_Ocom,
                    const Wrench& load) {
-  HandPose pose;
   Vector3d O = Vector3d::Zero();
   for (int i = 0; i < n; ++i) O += fingers[i].p_OC / n;
-  pose.p_OH = O;
   // Which way is "away from the object": from the COM to the centroid, or else
   // along the load force (against gravity for a held object), or else +z.
   Vector3d away = O - p_Ocom;
@@ -59,26 +70,12 @@ HandPose hand_pose(const FingerPlacement* fingers, int n, const Vector3d& p_Ocom
     x = (x - x.dot(z) * z).normalized();
     y = z.cross(x);
   }
-  pose.R_OH.col(0) = x;
-  pose.R_OH.col(1) = y;
-  pose.R_OH.col(2) = z;
-  pose.q_OH = Eigen::Quaterniond(pose.R_OH).normalized();
-  if (pose.q_OH.w() < 0) pose.q_OH.coeffs() *= -1.0;
-  return pose;
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = y;
+  R.col(2) = z;
+  return make_pose(O, R);
 }
-
-namespace {
-
-HandPose make_pose(const Vector3d& p_O, const Eigen::Matrix3d& R_O) {
-  HandPose pose;
-  pose.p_OH = p_O;
-  pose.R_OH = R_O;
-  pose.q_OH = Eigen::Quaterniond(R_O).normalized();
-  if (pose.q_OH.w() < 0) pose.q_OH.coeffs() *= -1.0;
-  return pose;
-}
-
-}  // namespace
 
 GraspFrames grasp_frames(const HandPose& pose, const FingerPlacement* fingers, int n,
                          const HandModel& hand, const Wrench& load) {
