@@ -12,6 +12,7 @@ option(GRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GRASP_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(GRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRASP_BUILD_BENCH "Build the Google Benchmark executable" ON)
+option(GRASP_BUILD_PYTHON "Build the Python module grasp (pybind11)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -106,6 +107,17 @@ else()
   add_library(grasp_test_support INTERFACE)
   target_include_directories(grasp_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_link_libraries(grasp_test_support INTERFACE grasp_core)
+endif()
+
+if(GRASP_BUILD_PYTHON)
+  # Debian's python3 (where python3-numpy and python3-pytest are), not another
+  # python3 that comes first on PATH.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  add_subdirectory(python)
 endif()
 
 if(GRASP_BUILD_TESTS)

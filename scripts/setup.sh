@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what grasp needs to build and test, from Debian 12 packages
 # (libjs-three: three.js, embedded in `grasp view`'s pages at build time;
-# chromium: the viewer's test renders the page in a real, headless browser).
+# chromium: the viewer's test renders the page in a real, headless browser;
+# pybind11-dev and python3-*: the Python module, its wheel and its tests;
+# python3-matplotlib: examples/plot_forces.py).
 # Idempotent: packages already present are skipped, and nothing runs apt when
 # everything is there.
 set -euo pipefail
@@ -12,6 +14,8 @@ packages=(
   libassimp-dev libcgal-dev libfcl-dev libminizip-dev libpugixml-dev pkgconf libqhull-dev
   libgtest-dev libbenchmark-dev
   libjs-three chromium
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-build python3-wheel
+  python3-setuptools python3-pip python3-matplotlib
 )
 
 missing=()

@@ -45,19 +45,6 @@ void emit(const std::string& text, const std::string& output) {
   }
 }
 
-const Names<Method>& method_names() {
-  static const Names<Method> kNames{{"I", Method::kI}, {"II", Method::kII}};
-  return kNames;
-}
-
-const Names<Interaction>& interaction_names() {
-  static const Names<Interaction> kNames{{"paper", Interaction::kPaper},
-                                         {"combinatorial", Interaction::kCombinatorial},
-                                         {"lp", Interaction::kLp},
-                                         {"centroid", Interaction::kCentroid}};
-  return kNames;
-}
-
 CLI::Option* add_triple_option(CLI::App* cmd, const std::string& name,
                                std::function<void(const Eigen::Vector3d&)> set,
                                const std::string& help) {

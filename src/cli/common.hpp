@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "grasp/io/moveit.hpp"
+#include "grasp/plan/options.hpp"
 #include "grasp/solve/force_distribution.hpp"
 
 namespace grasp::cli {
@@ -40,12 +41,8 @@ void add_moveit_options(CLI::App* cmd, MoveItOptions* o);
 // @throws OutputError.
 void emit(const std::string& text, const std::string& output);
 
-// Option values by name, in the order help lists them.
-template <typename E>
-using Names = std::vector<std::pair<std::string, E>>;
-
-const Names<Method>& method_names();            // I, II
-const Names<Interaction>& interaction_names();  // paper, combinatorial, lp, centroid
+// Option values by name (grasp/plan/options.hpp: method_names(), ...).
+using grasp::Names;
 
 // An option whose values are names, stored as what they stand for: into an E, or
 // with ->delimiter(',') into a std::vector<E>. Another value is a usage error

@@ -12,78 +12,25 @@
 namespace grasp::cli {
 namespace {
 
-const Names<Strategy>& strategy_names() {
-  static const Names<Strategy> kNames{{"random", Strategy::kRandom},
-                                      {"antipodal", Strategy::kAntipodal},
-                                      {"symmetric", Strategy::kSymmetric}};
-  return kNames;
-}
-
-// A set of NAME=VALUE weights: the option's name, its terms and their names.
+// The default weights with NAME=VALUE items applied; an empty item is skipped.
+// @throws std::invalid_argument naming the option.
 template <class Weights>
-struct WeightTerms {
-  const char* option;
-  const char* names;
-  std::vector<std::pair<const char*, double Weights::*>> terms;
-};
-
-const WeightTerms<HeuristicWeights>& posture_terms() {
-  static const WeightTerms<HeuristicWeights> kTerms{
-      "--weights",
-      "concurrency, axis, friction, force, isotropy",
-      {{"concurrency", &HeuristicWeights::concurrency},
-       {"axis", &HeuristicWeights::axis},
-       {"friction", &HeuristicWeights::friction},
-       {"force", &HeuristicWeights::force},
-       {"isotropy", &HeuristicWeights::isotropy}}};
-  return kTerms;
-}
-
-const WeightTerms<RankingWeights>& ranking_terms() {
-  static const WeightTerms<RankingWeights> kTerms{"--rank-weights",
-                                                  "posture, epsilon, force",
-                                                  {{"posture", &RankingWeights::posture},
-                                                   {"epsilon", &RankingWeights::epsilon},
-                                                   {"force", &RankingWeights::force}}};
-  return kTerms;
-}
-
-// Sets one NAME=VALUE term. @throws std::invalid_argument naming the option.
-template <class Weights>
-void set_weight(const WeightTerms<Weights>& t, const std::string& item, Weights* w) {
-  const std::string option = t.option;
-  const auto eq = item.find('=');
-  if (eq == std::string::npos)
-    throw std::invalid_argument(option + ": '" + item +
-                                "' is not NAME=VALUE (names: " + std::string(t.names) + ")");
-  const std::string name = item.substr(0, eq);
-  double value;
-  try {
-    value = std::stod(item.substr(eq + 1));
-  } catch (const std::exception&) {
-    throw std::invalid_argument(option + ": " + name + ": not a number");
-  }
-  if (!(value >= 0) || !std::isfinite(value))
-    throw std::invalid_argument(option + ": " + name + ": must be a finite number >= 0");
-  for (const auto& [term, member] : t.terms) {
-    if (name == term) {
-      w->*member = value;
-      return;
-    }
-  }
-  throw std::invalid_argument(option + ": unknown term '" + name + "'; use " + t.names);
-}
-
-// The default weights with the given terms changed; an empty item is skipped.
-template <class Weights>
-Weights parse_weights(const WeightTerms<Weights>& t, const std::vector<std::string>& items) {
+Weights parse_weights(const char* option, const std::vector<std::string>& items) {
   Weights w;
-  for (const std::string& item : items)
-    if (!item.empty()) set_weight(t, item, &w);
-  double total = 0;
-  for (const auto& term : t.terms) total += w.*(term.second);
-  if (total <= 0)
-    throw std::invalid_argument(std::string(t.option) + ": at least one weight must be > 0");
+  for (const std::string& item : items) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw std::invalid_argument(std::string(option) + ": '" + item + "' is not NAME=VALUE");
+    const std::string name = item.substr(0, eq);
+    double value;
+    try {
+      value = std::stod(item.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument(std::string(option) + ": " + name + ": not a number");
+    }
+    set_weight(&w, name, value, Spelling::kCli);
+  }
   return w;
 }
 
@@ -169,7 +116,7 @@ void add_ranking_options(CLI::App* cmd, PlanArgs* a, bool with_threads) {
   cmd->add_option_function<std::vector<std::string>>(
          "--weights",
          [&p](const std::vector<std::string>& items) {
-           p.weights = parse_weights(posture_terms(), items);
+           p.weights = parse_weights<HeuristicWeights>("--weights", items);
          },
          "Posture heuristic weights, e.g. "
          "concurrency=0.3,axis=0.3,friction=0.2,force=0.1,isotropy=0.1")
@@ -178,7 +125,7 @@ void add_ranking_options(CLI::App* cmd, PlanArgs* a, bool with_threads) {
   cmd->add_option_function<std::vector<std::string>>(
          "--rank-weights",
          [&p](const std::vector<std::string>& items) {
-           p.ranking = parse_weights(ranking_terms(), items);
+           p.ranking = parse_weights<RankingWeights>("--rank-weights", items);
          },
          "Score weights within a tier, e.g. posture=0.2,epsilon=0.4,force=0.4")
       ->delimiter(',')
@@ -224,6 +171,7 @@ PlanRequest build_request(const PlanArgs& args) {
     if (!given && (n < req.hand->min_fingers || n > req.hand->max_fingers))
       n = req.hand->min_fingers;
   }
+  check_request(req, Spelling::kCli);
   return req;
 }
 

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/common/errors.hpp"
 #include "io/json_read.hpp"
 
 namespace grasp {
@@ -108,20 +109,20 @@ std::string read_text_file(const std::string& path) {
   if (path == "-") {
     std::ostringstream ss;
     ss << std::cin.rdbuf();
-    if (std::cin.bad()) throw std::invalid_argument("<stdin>: cannot read standard input");
+    if (std::cin.bad()) throw FileError("<stdin>: cannot read standard input");
     return ss.str();
   }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw std::invalid_argument(path + ": cannot read: it is a directory, not a file");
+    throw FileError(path + ": cannot read: it is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot open: " + std::strerror(errno));
+  if (!in) throw FileError(path + ": cannot open: " + std::strerror(errno));
   try {
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw std::invalid_argument(path + ": cannot read: " + std::strerror(errno));
+    if (in.bad()) throw FileError(path + ": cannot read: " + std::strerror(errno));
     return text;
   } catch (const std::ios_base::failure& e) {
-    throw std::invalid_argument(path + ": cannot read: " + e.what());
+    throw FileError(path + ": cannot read: " + e.what());
   }
 }
 

@@ -11,10 +11,16 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "grasp/common/errors.hpp"
+
 namespace grasp::mesh_detail {
 
 void refuse(const std::string& path, const std::string& what) {
   throw std::invalid_argument(path + ": " + what);
+}
+
+void refuse_file(const std::string& path, const std::string& what) {
+  throw FileError(path + ": " + what);
 }
 
 std::string lower(std::string s) {

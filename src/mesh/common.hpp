@@ -14,6 +14,9 @@ namespace grasp::mesh_detail {
 
 /// Throws std::invalid_argument "<path>: <what>"; `what` names the problem and the fix.
 [[noreturn]] void refuse(const std::string& path, const std::string& what);
+/// The same for a file that cannot be read at all (missing, a directory, no
+/// permission): throws grasp::FileError.
+[[noreturn]] void refuse_file(const std::string& path, const std::string& what);
 
 /// `s` in ASCII lower case.
 std::string lower(std::string s);

@@ -21,7 +21,7 @@ void check_kind(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec && ec != std::errc::no_such_file_or_directory)
-    refuse(path, "cannot access the file: " + ec.message() + "; check the path and permissions");
+    refuse_file(path, "cannot access the file: " + ec.message() + "; check the path and permissions");
   if (!fs::exists(st)) {
     std::string where;
     if (fs::path(path).is_relative()) {
@@ -29,14 +29,14 @@ void check_kind(const std::string& path) {
       const fs::path cwd = fs::current_path(ec2);
       if (!ec2) where = " (relative to the working directory " + cwd.string() + ")";
     }
-    refuse(path, "no such file" + where + "; check the path");
+    refuse_file(path, "no such file" + where + "; check the path");
   }
   if (fs::is_directory(st))
-    refuse(path,
-           "is a directory, not a mesh file; give the path of a file in it (e.g. an "
+    refuse_file(path,
+                "is a directory, not a mesh file; give the path of a file in it (e.g. an "
            ".obj or .stl)");
   if (!fs::is_regular_file(st))
-    refuse(path, "is not a regular file (a device, socket or pipe); give a mesh file");
+    refuse_file(path, "is not a regular file (a device, socket or pipe); give a mesh file");
 }
 
 }  // namespace
@@ -47,14 +47,14 @@ std::uintmax_t check_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
       const int err = errno;
-      refuse(path, std::string("cannot open the file: ") +
+      refuse_file(path, std::string("cannot open the file: ") +
                        (err != 0 ? std::strerror(err) : "unknown error") +
                        "; check its permissions");
     }
   }
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) refuse(path, "cannot read the file's size: " + ec.message());
+  if (ec) refuse_file(path, "cannot read the file's size: " + ec.message());
   if (size == 0) refuse(path, "the file is empty (0 bytes); re-export or re-download the mesh");
   if (size <= 4096) {
     const std::string head = read_head(path, static_cast<std::size_t>(size));

@@ -32,17 +32,10 @@ HandModel checked_hand(const PlanRequest& req) {
   return hand;
 }
 
-// Loads, checks and orients the mesh; fills what MeshInfo says about its file.
-TriangleMesh load_checked(const PlanRequest& req, MeshPlan* plan) {
-  LoadOptions lo;
-  lo.scale = req.scale ? *req.scale : units_to_metres(req.units);
-  lo.max_triangles = req.max_triangles;
-  LoadReport report;
-  TriangleMesh mesh = load_mesh(req.mesh_path, lo, &report);
-  for (const std::string& w : report.warnings) plan->warnings.push_back(req.mesh_path + ": " + w);
-  const MeshCheck check = check_and_orient(&mesh);
-
-  MeshInfo& info = plan->mesh;
+// Fills what MeshInfo says about the loaded file.
+void describe_loaded(const PlanRequest& req, const LoadOptions& lo, const LoadReport& report,
+                     const TriangleMesh& mesh, const MeshCheck& check, MeshInfo* out) {
+  MeshInfo& info = *out;
   info.file = req.mesh_path;
   info.format = report.format;
   info.triangles = mesh.triangles.size();
@@ -57,7 +50,6 @@ TriangleMesh load_checked(const PlanRequest& req, MeshPlan* plan) {
   info.reoriented = check.reoriented;
   info.components = check.components;
   info.degenerate_dropped = report.degenerate_dropped;
-  return mesh;
 }
 
 // Whether a volume is a solid's, not rounding off zero (flat or self-cancelling).
@@ -76,10 +68,10 @@ std::string why_not_solid(const FilledMassProperties& f) {
 }
 
 // The solid a closed mesh bounds.
-void closed_mass_properties(const TriangleMesh& mesh, const PlanRequest& req, MeshInfo* info) {
+void closed_mass_properties(const TriangleMesh& mesh, MeshInfo* info) {
   const MassProperties mp = mass_properties(mesh);
   if (!encloses_volume(mp.volume, *info))
-    throw InputError(req.mesh_path +
+    throw InputError(info->file +
                      ": the mesh encloses zero volume (flat or "
                      "self-cancelling); give a solid object");
   info->volume = mp.volume;
@@ -90,7 +82,7 @@ void closed_mass_properties(const TriangleMesh& mesh, const PlanRequest& req, Me
 // its holes filled; the plan still uses the original surface.
 void open_mass_properties(const TriangleMesh& mesh, const PlanRequest& req, MeshPlan* plan) {
   MeshInfo& info = plan->mesh;
-  const std::string open = req.mesh_path + ": the mesh is not closed (or not orientable); ";
+  const std::string open = info.file + ": the mesh is not closed (or not orientable); ";
   if (req.com_O && (req.mass || req.load)) {
     plan->warnings.push_back(open +
                              "planning it as a surface, its mass properties from --com and "
@@ -110,7 +102,7 @@ void open_mass_properties(const TriangleMesh& mesh, const PlanRequest& req, Mesh
     return;
   }
   if (!req.load)
-    throw InputError(req.mesh_path + ": open mesh whose holes could not be filled to a solid (" +
+    throw InputError(info.file + ": open mesh whose holes could not be filled to a solid (" +
                      why_not_solid(f) +
                      "): its centre of mass is unknown; give --com X,Y,Z and --mass, or a --load");
   plan->warnings.push_back(open + "planning it as a surface; its centre of mass is unknown (" +
@@ -121,7 +113,7 @@ void open_mass_properties(const TriangleMesh& mesh, const PlanRequest& req, Mesh
 // --mass or an estimate; --com wins.
 void mass_properties_of(const TriangleMesh& mesh, const PlanRequest& req, MeshPlan* plan) {
   if (plan->mesh.closed)
-    closed_mass_properties(mesh, req, &plan->mesh);
+    closed_mass_properties(mesh, &plan->mesh);
   else
     open_mass_properties(mesh, req, plan);
   if (req.com_O) plan->mesh.center_of_mass_O = *req.com_O;
@@ -141,7 +133,7 @@ PlanLoad object_load(const PlanRequest& req, const MeshInfo& info) {
   else if (std::isfinite(info.volume))
     load.mass = req.density * info.volume;
   else
-    throw InputError(req.mesh_path +
+    throw InputError(info.file +
                      ": open mesh: give --mass (its volume, and so "
                      "--density, is undefined)");
   load.gravity_O = req.gravity_O;
@@ -211,26 +203,49 @@ std::string why_none(const MeshPlan& plan) {
   return os.str();
 }
 
+LoadedMesh load_plan_mesh(const PlanRequest& req) {
+  const auto t = Clock::now();
+  LoadOptions lo;
+  lo.scale = req.scale ? *req.scale : units_to_metres(req.units);
+  lo.max_triangles = req.max_triangles;
+  LoadReport report;
+  LoadedMesh loaded;
+  loaded.mesh = load_mesh(req.mesh_path, lo, &report);
+  for (const std::string& w : report.warnings) loaded.warnings.push_back(req.mesh_path + ": " + w);
+  const MeshCheck check = check_and_orient(&loaded.mesh);
+  describe_loaded(req, lo, report, loaded.mesh, check, &loaded.info);
+  loaded.info.sha256 = sha256_file(req.mesh_path);
+  loaded.seconds = seconds_since(t);
+  return loaded;
+}
+
 MeshPlan plan_mesh(const PlanRequest& req) {
   const auto t_start = Clock::now();
-  MeshPlan plan;
-  plan.hand = checked_hand(req);  // a bad hand fails before any heavy work
-  plan.settings = req.plan;
+  checked_hand(req);  // a bad hand fails before any heavy work
+  const LoadedMesh loaded = load_plan_mesh(req);
+  MeshPlan plan = plan_mesh(req, loaded);
+  plan.seconds.total = seconds_since(t_start);
+  return plan;
+}
 
-  auto t = Clock::now();
-  const TriangleMesh mesh = load_checked(req, &plan);
-  plan.seconds.load = seconds_since(t);
-  mass_properties_of(mesh, req, &plan);
+MeshPlan plan_mesh(const PlanRequest& req, const LoadedMesh& loaded) {
+  const auto t_start = Clock::now();
+  MeshPlan plan;
+  plan.hand = checked_hand(req);
+  plan.settings = req.plan;
+  plan.mesh = loaded.info;
+  plan.warnings = loaded.warnings;
+  plan.seconds.load = loaded.seconds;
+  mass_properties_of(loaded.mesh, req, &plan);
   plan.load = object_load(req, plan.mesh);
 
-  t = Clock::now();
-  const SearchTrees trees = build_trees(mesh, plan.hand);
+  auto t = Clock::now();
+  const SearchTrees trees = build_trees(loaded.mesh, plan.hand);
   plan.seconds.surface = seconds_since(t);
 
   plan.result = plan_grasps(*trees.surface, *trees.reach, plan.load.wrench,
                             plan.mesh.center_of_mass_O, plan.settings);
-  plan.mesh.sha256 = sha256_file(req.mesh_path);
-  plan.seconds.total = seconds_since(t_start);
+  plan.seconds.total = loaded.seconds + seconds_since(t_start);
   return plan;
 }
 

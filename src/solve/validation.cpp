@@ -28,30 +28,32 @@ void check_problem(const Contact* contacts, int n, const Wrench& load,
       fail(os.str());
     }
   };
-  check_finite(load.force_O, "load.force");
-  check_finite(load.p_OP, "load.point");
-  check_finite(load.couple_O, "load.couple");
+  if (!load.force_O.allFinite()) check_finite(load.force_O, "load.force");
+  if (!load.p_OP.allFinite()) check_finite(load.p_OP, "load.point");
+  if (!load.couple_O.allFinite()) check_finite(load.couple_O, "load.couple");
   double extent = 0.0;
   for (int i = 0; i < n; ++i) extent = std::max(extent, contacts[i].p_OC.cwiseAbs().maxCoeff());
   for (int i = 0; i < n; ++i) {
-    const std::string name = "contacts[" + std::to_string(i) + "]";
-    check_finite(contacts[i].p_OC, name + ".position");
+    // Built only for a message: the batch checks millions of contacts.
+    auto name = [i] { return "contacts[" + std::to_string(i) + "]"; };
+    if (!contacts[i].p_OC.allFinite()) check_finite(contacts[i].p_OC, name() + ".position");
     if (contacts[i].has_normal()) {
-      check_finite(contacts[i].normal_O, name + ".normal");
+      if (!contacts[i].normal_O.allFinite())
+        check_finite(contacts[i].normal_O, name() + ".normal");
       const double len = contacts[i].normal_O.norm();
       if (len < 1e-9)
-        fail(name + ".normal: has zero length; give the outward unit surface normal or omit it");
+        fail(name() + ".normal: has zero length; give the outward unit surface normal or omit it");
       if (std::abs(len - 1.0) > 1e-6)
-        fail(name + ".normal: must be a unit vector, got length " + std::to_string(len) +
+        fail(name() + ".normal: must be a unit vector, got length " + std::to_string(len) +
              "; normalise it (the JSON reader does this for you)");
     }
     const double mu = contacts[i].mu;
     if (!std::isfinite(mu) || mu <= 0.0)
-      fail(name + ".mu: friction coefficient must be a finite number > 0, got " +
+      fail(name() + ".mu: friction coefficient must be a finite number > 0, got " +
            std::to_string(mu));
     for (int j = 0; j < i; ++j) {
       if ((contacts[i].p_OC - contacts[j].p_OC).norm() <= 1e-12 * std::max(extent, 1e-300))
-        fail(name + ".position: coincides with contacts[" + std::to_string(j) +
+        fail(name() + ".position: coincides with contacts[" + std::to_string(j) +
              "]; every contact must be a distinct point");
     }
   }
@@ -82,12 +84,12 @@ void validate_problem(const Contact* contacts, int n, const Wrench& load) {
   detail::check_problem(contacts, n, load);
 }
 
-void validate_batch(const GraspBatch& b) {
+void validate_batch(const GraspBatch& b, std::size_t first_index) {
   detail::check_batch_sizes(b);
   Contact cs[kBatchMaxContacts];
   for (std::size_t g = 0; g < b.count; ++g) {
     for (int j = 0; j < b.n; ++j) cs[j] = b.contact(j, g);
-    detail::check_problem(cs, b.n, b.load(g), g);
+    detail::check_problem(cs, b.n, b.load(g), first_index + g);
   }
 }
 

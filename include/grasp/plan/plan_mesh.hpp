@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "grasp/mesh/mesh.hpp"
 #include "grasp/plan/planner.hpp"
 #include "grasp/reach/hand.hpp"
 #include "grasp/solve/wrench.hpp"
@@ -104,6 +105,28 @@ struct MeshPlan {
 
 /// One sentence on why no returned grasp holds, with what to try ("" when one holds).
 std::string why_none(const MeshPlan& plan);
+
+/// A mesh file read, checked and oriented for planning: plan_mesh's first step,
+/// kept so that one file can be planned several times (the Python module's
+/// load_mesh) without reading it again.
+struct LoadedMesh {
+  TriangleMesh mesh;  ///< [m], frame O; turned to face outward when closed
+  /// What the file gave: everything but the mass properties (volume, centre of
+  /// mass, holes_filled), which depend on the request.
+  MeshInfo info;
+  std::vector<std::string> warnings;  ///< assimp's, prefixed with the path
+  double seconds{0};                  ///< reading, checking, orienting and hashing
+};
+
+/// Reads request.mesh_path with its units, scale and max_triangles.
+/// @throws FileError for a missing or unreadable file; InputError or
+///   std::invalid_argument for bad content or units.
+LoadedMesh load_plan_mesh(const PlanRequest& request);
+
+/// Plans a mesh loaded by load_plan_mesh; the request's mesh_path, units, scale and
+/// max_triangles are not used (the mesh's own are reported). Same result as
+/// plan_mesh(request) for the request that loaded it.
+MeshPlan plan_mesh(const PlanRequest& request, const LoadedMesh& mesh);
 
 /// Plans one mesh. The result is the same for every thread count. The volume and
 /// centre of mass come from the solid a closed mesh bounds; for an open mesh

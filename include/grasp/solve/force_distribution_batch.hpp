@@ -68,7 +68,9 @@ struct GraspBatch {
 /// Throws std::invalid_argument ("grasps[g]: contacts[j].mu: ...") when any grasp
 /// fails validate_problem, or when the arrays do not have the sizes n, count and
 /// stride imply.
-void validate_batch(const GraspBatch& batch);
+/// `first_index` is added to g in the messages, for a batch that is one chunk of a
+/// larger set.
+void validate_batch(const GraspBatch& batch, std::size_t first_index = 0);
 
 /// The answers for a GraspBatch, same layout ([j * stride + g] and [g]).
 struct GraspBatchResult {

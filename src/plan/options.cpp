@@ -1,0 +1,181 @@
+#include "grasp/plan/options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "grasp/common/errors.hpp"
+
+namespace grasp {
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// A set of weights: their option and terms, in the order messages list them.
+template <class Weights>
+struct WeightTerms {
+  const char* option;
+  std::vector<std::pair<const char*, double Weights::*>> terms;
+};
+
+const WeightTerms<HeuristicWeights>& terms_of(const HeuristicWeights*) {
+  static const WeightTerms<HeuristicWeights> kTerms{"weights",
+                                                    {{"concurrency", &HeuristicWeights::concurrency},
+                                                     {"axis", &HeuristicWeights::axis},
+                                                     {"friction", &HeuristicWeights::friction},
+                                                     {"force", &HeuristicWeights::force},
+                                                     {"isotropy", &HeuristicWeights::isotropy}}};
+  return kTerms;
+}
+
+const WeightTerms<RankingWeights>& terms_of(const RankingWeights*) {
+  static const WeightTerms<RankingWeights> kTerms{"rank_weights",
+                                                  {{"posture", &RankingWeights::posture},
+                                                   {"epsilon", &RankingWeights::epsilon},
+                                                   {"force", &RankingWeights::force}}};
+  return kTerms;
+}
+
+template <class Weights>
+std::string term_list(const WeightTerms<Weights>& t) {
+  std::string all;
+  for (const auto& term : t.terms) all += (all.empty() ? "" : ", ") + std::string(term.first);
+  return all;
+}
+
+template <class Weights>
+void set_term(Weights* w, const std::string& term, double value, Spelling spelling) {
+  const WeightTerms<Weights>& t = terms_of(w);
+  const std::string option = option_name(t.option, spelling);
+  for (const auto& [name, member] : t.terms) {
+    if (term != name) continue;
+    if (!(std::isfinite(value) && value >= 0))
+      throw InputError(option + ": " + term + ": must be a finite number >= 0, got " +
+                       number_text(value));
+    w->*member = value;
+    return;
+  }
+  throw InputError(option + ": unknown term '" + term + "'; use " + term_list(t));
+}
+
+template <class Weights>
+void check_weights(const Weights& w, Spelling spelling) {
+  const WeightTerms<Weights>& t = terms_of(&w);
+  double total = 0;
+  for (const auto& [name, member] : t.terms) {
+    const double v = w.*member;
+    if (!(std::isfinite(v) && v >= 0))
+      throw InputError(option_name(t.option, spelling) + ": " + name +
+                       ": must be a finite number >= 0, got " + number_text(v));
+    total += v;
+  }
+  if (!(total > 0))
+    throw InputError(option_name(t.option, spelling) + ": at least one weight must be > 0");
+}
+
+// The checks of one request, in the order of the CLI's help.
+class RequestCheck {
+ public:
+  explicit RequestCheck(Spelling spelling) : spelling_(spelling) {}
+
+  void positive(double v, const char* option, const char* what) const {
+    if (!(std::isfinite(v) && v > 0))
+      fail(option, std::string("must be a positive finite number (") + what + ")", v);
+  }
+  void within(double v, double lo, double hi, const char* option, const char* what = "") const {
+    if (!(v >= lo && v <= hi))
+      fail(option,
+           "must be in [" + number_text(lo) + ", " + number_text(hi) + "]" +
+               (*what != '\0' ? std::string(" (") + what + ")" : ""),
+           v);
+  }
+  void finite(const Eigen::Vector3d& v, const char* option) const {
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(v[i]))
+        throw InputError(option_name(option, spelling_) + ": component " + std::to_string(i) +
+                         " must be a finite number, got " + number_text(v[i]));
+  }
+
+ private:
+  [[noreturn]] void fail(const char* option, const std::string& what, double v) const {
+    throw InputError(option_name(option, spelling_) + ": " + what + ", got " + number_text(v));
+  }
+  Spelling spelling_;
+};
+
+void check_mesh_and_load(const PlanRequest& r, const RequestCheck& c) {
+  if (r.scale) c.positive(*r.scale, "scale", "metres per file unit, e.g. 0.001");
+  c.within(static_cast<double>(r.max_triangles), 1, 1e12, "max_triangles");
+  if (r.mass) c.positive(*r.mass, "mass", "kilograms, e.g. 0.35");
+  c.positive(r.density, "density", "kg/m^3, e.g. 1000 for water");
+  c.finite(r.gravity_O, "gravity");
+  if (r.com_O) c.finite(*r.com_O, "com");
+  if (r.load) {
+    c.finite(r.load->force_O, "load");
+    c.finite(r.load->p_OP, "load");
+    c.finite(r.load->couple_O, "load");
+  }
+}
+
+}  // namespace
+
+const Names<Method>& method_names() {
+  static const Names<Method> kNames{{"I", Method::kI}, {"II", Method::kII}};
+  return kNames;
+}
+
+const Names<Interaction>& interaction_names() {
+  static const Names<Interaction> kNames{{"paper", Interaction::kPaper},
+                                         {"combinatorial", Interaction::kCombinatorial},
+                                         {"lp", Interaction::kLp},
+                                         {"centroid", Interaction::kCentroid}};
+  return kNames;
+}
+
+const Names<Strategy>& strategy_names() {
+  static const Names<Strategy> kNames{{"random", Strategy::kRandom},
+                                      {"antipodal", Strategy::kAntipodal},
+                                      {"symmetric", Strategy::kSymmetric}};
+  return kNames;
+}
+
+std::string option_name(const std::string& snake, Spelling spelling) {
+  if (spelling == Spelling::kPython) return snake;
+  std::string s = "--" + snake;
+  for (char& ch : s)
+    if (ch == '_') ch = '-';
+  return s;
+}
+
+void set_weight(HeuristicWeights* w, const std::string& term, double value, Spelling spelling) {
+  set_term(w, term, value, spelling);
+}
+
+void set_weight(RankingWeights* w, const std::string& term, double value, Spelling spelling) {
+  set_term(w, term, value, spelling);
+}
+
+void check_request(const PlanRequest& r, Spelling spelling) {
+  const RequestCheck c(spelling);
+  check_mesh_and_load(r, c);
+  const PlanOptions& p = r.plan;
+  c.within(p.sampler.fingers, 2, kMaxFingers, "fingers");
+  c.within(p.sampler.candidates, 1, 1e7, "candidates");
+  c.positive(p.sampler.mu, "mu", "e.g. 0.5");
+  if (p.sampler.strategies.empty())
+    throw InputError(option_name("strategies", spelling) + ": give at least one strategy");
+  c.within(p.safety_factor, 1, 100, "safety", "1 = the paper exactly");
+  c.within(p.top, 1, 1e6, "top");
+  c.within(p.refine, 1, 1e6, "refine");
+  c.within(p.threads, 0, 1024, "threads", "0: all cores");
+  c.within(p.lp_pyramid_sides, 3, 4096, "lp_pyramid_sides");
+  c.within(p.quality_pyramid_sides, 3, 64, "quality_pyramid_sides");
+  c.positive(p.solve.feasibility_tolerance, "feasibility_tolerance", "e.g. 1e-9");
+  check_weights(p.weights, spelling);
+  check_weights(p.ranking, spelling);
+}
+
+}  // namespace grasp
