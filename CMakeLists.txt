@@ -156,6 +156,18 @@ if(GRASP_BUILD_TESTS)
   target_link_libraries(plan_api_example PRIVATE grasp_core nlohmann_json::nlohmann_json)
   add_test(NAME example_plan_api COMMAND plan_api_example ${CMAKE_CURRENT_SOURCE_DIR}/meshes/mug.obj)
   set_tests_properties(example_plan_api PROPERTIES PASS_REGULAR_EXPRESSION "best score 0\\.[0-9]+")
+  if(GRASP_BUILD_PYTHON)
+    # The Python module from the build tree (pytest), and its wheel installed into a
+    # fresh virtual environment.
+    add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+    set_tests_properties(python PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GRASP_EXE=$<TARGET_FILE:grasp>;GRASP_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+    add_test(NAME python_wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/python/wheel_test.sh
+             ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+    # The wheel build runs `cmake --build` on this tree: not beside another build step.
+    set_tests_properties(python_wheel PROPERTIES RUN_SERIAL TRUE)
+  endif()
   # Behaviour lock: byte-identical output (timings aside) for the examples,
   # meshes/, the YCB objects and every bad file in tests/data/.
   add_test(NAME golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/golden/check.sh

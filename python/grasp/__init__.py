@@ -19,6 +19,7 @@ Bad input raises ValueError with the field named; unreadable files raise OSError
 """
 
 from dataclasses import dataclass
+from typing import Optional
 
 import numpy as np
 
@@ -60,23 +61,23 @@ class BatchSolution:
     feasible: (B,) bool, whether the grasp has a force distribution.
     reason: (B,) uint8, why not: an index into grasp.REASONS (0 = feasible).
     tan_phi: (B, n) tangential over normal force against the given normals; NaN
-        without normals, for infeasible grasps, or where a finger would pull.
+        for infeasible grasps or where a finger would pull; None without normals.
     tan_phi_predicted: (B, n) the same against e_i, the direction to the centroid.
-    normal_force: (B, n) force along each inward normal [N] (NaN without normals).
+    normal_force: (B, n) force along each inward normal [N]; None without normals.
     interaction: (B, n) F_iI, the squeeze along -e_i [N].
     scale: (B,) the interaction scale s, F_iI = s |p_i - O| [N/m].
-    slips: (B, n) bool, tan_phi > mu or the finger would pull (False without normals).
+    slips: (B, n) bool, tan_phi > mu or the finger would pull; None without normals.
     """
 
     forces: np.ndarray
     feasible: np.ndarray
     reason: np.ndarray
-    tan_phi: np.ndarray
+    tan_phi: Optional[np.ndarray]
     tan_phi_predicted: np.ndarray
-    normal_force: np.ndarray
+    normal_force: Optional[np.ndarray]
     interaction: np.ndarray
     scale: np.ndarray
-    slips: np.ndarray
+    slips: Optional[np.ndarray]
 
     def __len__(self) -> int:
         return len(self.feasible)
@@ -90,8 +91,8 @@ def solve_batch(positions, normals=None, mu=0.5, load=None, *, threads=1) -> Bat
     """Solves many grasps at once with the batched Kumar-Waldron solver.
 
     positions: (B, n, 3) contact points [m], 2 <= n <= 8, object frame O.
-    normals: (B, n, 3) outward unit normals, or None (only the predicted friction
-        is then known).
+    normals: (B, n, 3) outward unit normals, or None (then only the predicted
+        friction is known, and tan_phi, normal_force and slips are None).
     mu: one number, (B,) one per grasp, or (B, n) one per contact.
     load: (6,) for every grasp or (B, 6) one per grasp: [fx, fy, fz, mx, my, mz],
         the force [N] the fingers apply together and its moment about the ORIGIN of

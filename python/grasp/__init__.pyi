@@ -173,12 +173,12 @@ class BatchSolution:
     forces: npt.NDArray[np.float64]  # (B, n, 3)
     feasible: npt.NDArray[np.bool_]  # (B,)
     reason: npt.NDArray[np.uint8]  # (B,) index into REASONS
-    tan_phi: npt.NDArray[np.float64]  # (B, n)
+    tan_phi: Optional[npt.NDArray[np.float64]]  # (B, n); None without normals
     tan_phi_predicted: npt.NDArray[np.float64]  # (B, n)
-    normal_force: npt.NDArray[np.float64]  # (B, n)
+    normal_force: Optional[npt.NDArray[np.float64]]  # (B, n); None without normals
     interaction: npt.NDArray[np.float64]  # (B, n)
     scale: npt.NDArray[np.float64]  # (B,)
-    slips: npt.NDArray[np.bool_]  # (B, n)
+    slips: Optional[npt.NDArray[np.bool_]]  # (B, n); None without normals
     def __len__(self) -> int: ...
     def reasons(self) -> List[str]: ...
 

@@ -28,10 +28,18 @@ struct Mesh {
   const MeshInfo& info() const { return loaded->info; }
 };
 
-Mesh load(const std::string& path, const std::optional<std::string>& units,
+// A str or os.PathLike as a path.
+std::string path_arg(py::handle path, const char* field) {
+  if (py::isinstance<py::str>(path) || py::hasattr(path, "__fspath__"))
+    return py::str(py::module_::import("os").attr("fspath")(path));
+  throw InputError(std::string(field) + ": must be a path (str or os.PathLike), got " +
+                   py::repr(path).cast<std::string>());
+}
+
+Mesh load(py::handle path, const std::optional<std::string>& units,
           std::optional<double> scale, std::optional<std::size_t> max_triangles) {
   PlanRequest req;
-  req.mesh_path = path;
+  req.mesh_path = path_arg(path, "path");
   if (units) req.units = *units;
   req.scale = scale;
   if (max_triangles) req.max_triangles = *max_triangles;
@@ -229,9 +237,9 @@ void mesh_kwargs(const PlanKwargs& k, PlanRequest* r) {
   r->density = number_arg(k.density, "density");
   r->gravity_O = vec3_arg(k.gravity, "gravity");
   if (!k.com.is_none()) r->com_O = vec3_arg(k.com, "com");
-  if (py::isinstance<py::str>(k.load)) {
-    r->load = read_load_file(k.load.cast<std::string>());
-    r->load_source = k.load.cast<std::string>();
+  if (py::isinstance<py::str>(k.load) || py::hasattr(k.load, "__fspath__")) {
+    r->load_source = path_arg(k.load, "load");
+    r->load = read_load_file(r->load_source);
   } else if (!k.load.is_none()) {
     r->load = wrench_arg(k.load, "load");
     r->load_source = "<python>";
@@ -276,9 +284,10 @@ Plan run_plan(py::handle mesh, const PlanKwargs& k) {
                        "grasp.load_mesh");
     loaded = mesh.cast<const Mesh&>().loaded;
   } else if (py::isinstance<py::str>(mesh) || py::hasattr(mesh, "__fspath__")) {
-    req.mesh_path = py::str(py::module_::import("os").attr("fspath")(mesh));
+    req.mesh_path = path_arg(mesh, "mesh");
   } else {
-    throw InputError("mesh: must be a path or a grasp.Mesh from grasp.load_mesh");
+    throw InputError("mesh: must be a path or a grasp.Mesh from grasp.load_mesh, got " +
+                     py::repr(mesh).cast<std::string>());
   }
   auto data = std::make_shared<PlanData>();
   {
@@ -375,7 +384,10 @@ void bind_grasp(py::module_& m) {
                              "Two fingers: the jaw opening at the grasp [m]; else NaN.")
       .def(
           "to_dict",
-          [](const Grasp& g) { return json_loads(g.data->json)["grasps"][py::int_(g.index)]; },
+          [](const Grasp& g) -> py::object {
+            const py::object doc = json_loads(g.data->json);
+            return doc["grasps"][py::int_(g.index)];
+          },
           "This grasp's entry of the plan's JSON.")
       .def("__repr__", [](const Grasp& g) {
         return "<grasp.Grasp rank " + std::to_string(g.index + 1) + ", " +

@@ -86,8 +86,9 @@ MuArg mu_arg(py::handle mu, py::ssize_t grasps, py::ssize_t n, bool batch) {
 std::vector<Contact> contacts_arg(py::handle positions, py::handle normals, py::handle mu) {
   const DoubleArray P = array_arg(positions, 2, 3, "positions", "(n, 3)");
   const py::ssize_t n = P.shape(0);
+  const bool has_normals = !normals.is_none();
   DoubleArray N;
-  if (!normals.is_none()) {
+  if (has_normals) {
     N = array_arg(normals, 2, 3, "normals", "(n, 3)");
     if (N.shape(0) != n)
       throw InputError("normals: must have one row per position (" + std::to_string(n) +
@@ -98,7 +99,7 @@ std::vector<Contact> contacts_arg(py::handle positions, py::handle normals, py::
   for (py::ssize_t i = 0; i < n; ++i) {
     Contact& c = cs[static_cast<std::size_t>(i)];
     c.p_OC = Eigen::Vector3d(P.data()[3 * i], P.data()[3 * i + 1], P.data()[3 * i + 2]);
-    if (N) c.normal_O = Eigen::Vector3d(N.data()[3 * i], N.data()[3 * i + 1], N.data()[3 * i + 2]);
+    if (has_normals) c.normal_O = Eigen::Vector3d(N.data()[3 * i], N.data()[3 * i + 1], N.data()[3 * i + 2]);
     c.mu = m.ndim == 0 ? m.scalar : m.values.data()[i];
   }
   return cs;
@@ -135,7 +136,7 @@ Solution solve_one(py::handle positions, py::handle normals, py::handle mu, py::
 
 // ---- the batch -------------------------------------------------------------
 
-constexpr std::size_t kChunk = 8192;  // grasps per GraspBatch: a few hundred kB, cache-sized
+constexpr std::size_t kChunk = 4096;  // grasps per GraspBatch: a few hundred kB, cache-sized
 
 struct BatchIn {
   const double* P{nullptr};  // (B, n, 3)
@@ -172,27 +173,41 @@ void check_normals(const BatchIn& in, std::size_t g) {
 
 // Solves grasps [first, first + count) into `out`. @throws std::invalid_argument
 // naming the first bad grasp of the range.
-void solve_chunk(const BatchIn& in, std::size_t first, std::size_t count, const BatchOut& out) {
-  GraspBatch b;
-  b.resize(in.n, count);
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t g = first + k;
-    for (int j = 0; j < in.n; ++j) {
-      const double* p = in.P + (g * in.n + j) * 3;
-      const std::size_t at = b.at(j, k);
-      b.px[at] = p[0];
-      b.py[at] = p[1];
-      b.pz[at] = p[2];
-      b.mu[at] = in.mu.at(static_cast<py::ssize_t>(g), j);
+// Grasps [first, first + count) from the (B, n, 3) arrays into the SoA batch.
+void pack(const BatchIn& in, std::size_t first, std::size_t count, GraspBatch* b) {
+  b->resize(in.n, count);
+  for (int j = 0; j < in.n; ++j) {
+    double* px = b->px.data() + b->at(j, 0);
+    double* py = b->py.data() + b->at(j, 0);
+    double* pz = b->pz.data() + b->at(j, 0);
+    const double* p = in.P + (first * in.n + j) * 3;
+    for (std::size_t k = 0; k < count; ++k, p += 3 * in.n) px[k] = p[0], py[k] = p[1], pz[k] = p[2];
+    double* mu = b->mu.data() + b->at(j, 0);
+    if (in.mu.ndim == 0) {
+      std::fill(mu, mu + count, in.mu.scalar);
+    } else {
+      const double* m = in.mu.values.data();
+      const std::size_t step = in.mu.ndim == 1 ? 1 : static_cast<std::size_t>(in.n);
+      const std::size_t at0 = in.mu.ndim == 1 ? first : first * in.n + j;
+      for (std::size_t k = 0; k < count; ++k) mu[k] = m[at0 + k * step];
     }
-    const double* l = in.L + (in.load_per_grasp ? 6 * g : 0);
-    b.fx[k] = l[0], b.fy[k] = l[1], b.fz[k] = l[2];
-    b.mx[k] = l[3], b.my[k] = l[4], b.mz[k] = l[5];
   }
+  const double* l = in.L + (in.load_per_grasp ? 6 * first : 0);
+  const std::size_t step = in.load_per_grasp ? 6 : 0;
+  for (std::size_t k = 0; k < count; ++k, l += step) {
+    b->fx[k] = l[0], b->fy[k] = l[1], b->fz[k] = l[2];
+    b->mx[k] = l[3], b->my[k] = l[4], b->mz[k] = l[5];
+  }
+}
+
+void solve_chunk(const BatchIn& in, std::size_t first, std::size_t count, const BatchOut& out) {
+  // One batch and result per thread, reused: once sized, solve_batch allocates nothing.
+  thread_local GraspBatch b;
+  thread_local GraspBatchResult r;
+  pack(in, first, count, &b);
   validate_batch(b, first);
   if (in.N)
     for (std::size_t k = 0; k < count; ++k) check_normals(in, first + k);
-  GraspBatchResult r;
   solve_batch(b, &r);
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t g = first + k;
@@ -205,9 +220,10 @@ void solve_chunk(const BatchIn& in, std::size_t first, std::size_t count, const 
       out.F[3 * gj] = Fx, out.F[3 * gj + 1] = Fy, out.F[3 * gj + 2] = Fz;
       out.inter[gj] = r.interaction[at];
       out.tanp[gj] = r.tan_phi_predicted[at];
+      if (!in.N) continue;
       out.tan[gj] = out.fn[gj] = kNaN;
       out.slips[gj] = false;
-      if (!in.N || !r.feasible[k]) continue;
+      if (!r.feasible[k]) continue;
       // As the one-grasp solver: the inward component, one sqrt, one division.
       const double* nv = in.N + 3 * gj;
       const double Fn = -(Fx * nv[0] + Fy * nv[1] + Fz * nv[2]);
@@ -257,9 +273,11 @@ py::dict solve_many(py::handle positions, py::handle normals, py::handle mu, py:
   DoubleArray keep[3];
   const BatchIn in = batch_inputs(positions, normals, mu, load, keep);
   const auto B = static_cast<py::ssize_t>(in.B), n = static_cast<py::ssize_t>(in.n);
-  py::array_t<double> F({B, n, py::ssize_t{3}}), tan({B, n}), tanp({B, n}), fn({B, n}),
-      inter({B, n}), scale(B);
-  py::array_t<bool> feasible(B), slips({B, n});
+  // Without normals there is no true friction to report: those arrays are None.
+  const py::ssize_t nb = in.N ? B : 0;
+  py::array_t<double> F({B, n, py::ssize_t{3}}), tanp({B, n}), inter({B, n}), scale(B);
+  py::array_t<double> tan({nb, n}), fn({nb, n});
+  py::array_t<bool> feasible(B), slips({nb, n});
   py::array_t<std::uint8_t> reason(B);
   const BatchOut out{F.mutable_data(),   tan.mutable_data(),   tanp.mutable_data(),
                      fn.mutable_data(),  inter.mutable_data(), scale.mutable_data(),
@@ -282,12 +300,12 @@ py::dict solve_many(py::handle positions, py::handle normals, py::handle mu, py:
   d["forces"] = F;
   d["feasible"] = feasible;
   d["reason"] = reason;
-  d["tan_phi"] = tan;
+  d["tan_phi"] = in.N ? py::object(tan) : py::none();
   d["tan_phi_predicted"] = tanp;
-  d["normal_force"] = fn;
+  d["normal_force"] = in.N ? py::object(fn) : py::none();
   d["interaction"] = inter;
   d["scale"] = scale;
-  d["slips"] = slips;
+  d["slips"] = in.N ? py::object(slips) : py::none();
   return d;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -84,10 +85,38 @@ void validate_problem(const Contact* contacts, int n, const Wrench& load) {
   detail::check_problem(contacts, n, load);
 }
 
+namespace {
+
+// Whether grasp g passes check_problem by a clear margin, in plain arithmetic on the
+// batch's arrays (no Contact, no string): finite numbers, mu > 0, and contacts
+// farther apart than the coincidence bound with 1e-6 to spare. Anything else goes
+// to check_problem itself, which decides and words the message.
+bool clearly_valid(const GraspBatch& b, std::size_t g) {
+  bool ok = std::isfinite(b.fx[g] + b.fy[g] + b.fz[g] + b.mx[g] + b.my[g] + b.mz[g]);
+  double extent = 0.0;
+  for (int j = 0; j < b.n; ++j) {
+    const std::size_t k = b.at(j, g);
+    ok &= std::isfinite(b.px[k] + b.py[k] + b.pz[k]) & (b.mu[k] > 0.0) &
+          (b.mu[k] < std::numeric_limits<double>::infinity());
+    extent = std::max({extent, std::abs(b.px[k]), std::abs(b.py[k]), std::abs(b.pz[k])});
+  }
+  const double bound = 1e-12 * std::max(extent, 1e-300) * (1.0 + 1e-6);
+  for (int i = 1; i < b.n; ++i)
+    for (int j = 0; j < i; ++j) {
+      const std::size_t ki = b.at(i, g), kj = b.at(j, g);
+      const double dx = b.px[ki] - b.px[kj], dy = b.py[ki] - b.py[kj], dz = b.pz[ki] - b.pz[kj];
+      ok &= dx * dx + dy * dy + dz * dz > bound * bound;
+    }
+  return ok;
+}
+
+}  // namespace
+
 void validate_batch(const GraspBatch& b, std::size_t first_index) {
   detail::check_batch_sizes(b);
   Contact cs[kBatchMaxContacts];
   for (std::size_t g = 0; g < b.count; ++g) {
+    if (clearly_valid(b, g)) continue;
     for (int j = 0; j < b.n; ++j) cs[j] = b.contact(j, g);
     detail::check_problem(cs, b.n, b.load(g), first_index + g);
   }

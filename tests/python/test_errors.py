@@ -74,7 +74,7 @@ def mug(root):
     (dict(weights={"concurrency": -1}), "weights: concurrency"),
     (dict(weights={k: 0 for k in ("concurrency", "axis", "friction", "force", "isotropy")}),
      "weights: at least one weight"),
-    (dict(rank_weights={"posture": np.nan}), "rank_weights.posture"),
+    (dict(rank_weights={"posture": np.nan}), "rank_weights: posture"),
     (dict(strategies=["random", "clever"]), "strategies: unknown value 'clever'"),
     (dict(strategies="random"), "strategies: must be a list"),
     (dict(strategies=[]), "strategies: give at least one"),

@@ -47,7 +47,7 @@ def test_solve_equals_the_cli(root, run_cli):
 
 def test_an_infeasible_grasp_says_why():
     s = grasp.solve([[0, 0, 0], [1, 0, 0]], [[-1, 0, 0], [1, 0, 0]], 0.5,
-                    load=[0, 0, 1, 0, 1, 0])
+                    load=[0, 0, 1, 1, 0, 0])  # a moment about the line through both
     assert not s.feasible and "two point contacts" in s.reason
 
 
@@ -59,9 +59,12 @@ def random_grasps(rng, count, n):
     normals = dirs + 0.3 * rng.normal(size=(count, n, 3))
     normals /= np.linalg.norm(normals, axis=2, keepdims=True)
     mu = rng.uniform(0.2, 1.0, size=(count, n))
-    load = np.concatenate([rng.normal(size=(count, 3)) * 5, rng.normal(size=(count, 3)) * 0.1],
-                          axis=1)
-    return positions, normals, mu, load
+    force = rng.normal(size=(count, 3)) * 5
+    moment = rng.normal(size=(count, 3)) * 0.1
+    if n == 2:  # half of them a force through the midpoint: a load two fingers can carry
+        mid = positions.mean(axis=1)
+        moment[::2] = np.cross(mid[::2], force[::2])
+    return positions, normals, mu, np.concatenate([force, moment], axis=1)
 
 
 @pytest.mark.parametrize("n", [2, 3, 4, 5, 8])
@@ -108,6 +111,7 @@ def test_solve_batch_takes_shared_or_per_grasp_mu_and_load():
     np.testing.assert_array_equal(scalar.forces, per_contact.forces)
     no_normals = grasp.solve_batch(positions, None, 0.5, load)
     np.testing.assert_array_equal(no_normals.forces, scalar.forces)
-    assert np.isnan(no_normals.tan_phi).all() and not no_normals.slips.any()
+    assert no_normals.tan_phi is None and no_normals.slips is None
+    assert no_normals.normal_force is None
     f32 = grasp.solve_batch(positions.astype(np.float32), None, 0.5, load)
     assert f32.forces.dtype == np.float64
