@@ -165,6 +165,12 @@ if(GRASP_BUILD_TESTS)
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GRASP_EXE=$<TARGET_FILE:grasp>;GRASP_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
     add_test(NAME python_wheel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/python/wheel_test.sh
              ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+    # The README's Python example (matplotlib, no display), on a bundled mesh.
+    add_test(NAME example_plot_forces COMMAND ${Python_EXECUTABLE}
+             ${CMAKE_CURRENT_SOURCE_DIR}/examples/plot_forces.py ${CMAKE_CURRENT_SOURCE_DIR}/meshes/mug.obj
+             -o ${CMAKE_BINARY_DIR}/plot_forces_test.png)
+    set_tests_properties(example_plot_forces PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+      PASS_REGULAR_EXPRESSION "holds True.*sum of forces.*wrote")
     # The wheel build runs `cmake --build` on this tree: not beside another build step.
     set_tests_properties(python_wheel PROPERTIES RUN_SERIAL TRUE)
   endif()

@@ -87,17 +87,18 @@ class BatchSolution:
         return [REASONS[r] for r in self.reason]
 
 
-def solve_batch(positions, normals=None, mu=0.5, load=None, *, threads=1) -> BatchSolution:
+def solve_batch(positions, normals=None, mu=0.5, load=None, *, threads=0) -> BatchSolution:
     """Solves many grasps at once with the batched Kumar-Waldron solver.
 
     positions: (B, n, 3) contact points [m], 2 <= n <= 8, object frame O.
-    normals: (B, n, 3) outward unit normals, or None (then only the predicted
+    normals: (B, n, 3) outward normals (normalised here), or None (then only the predicted
         friction is known, and tan_phi, normal_force and slips are None).
     mu: one number, (B,) one per grasp, or (B, n) one per contact.
     load: (6,) for every grasp or (B, 6) one per grasp: [fx, fy, fz, mx, my, mz],
         the force [N] the fingers apply together and its moment about the ORIGIN of
         O [N m] (a weight W through the centre of mass c: force -W, moment c x -W).
-    threads: worker threads (0: all cores); the answers do not depend on it.
+    threads: worker threads (0, the default: all cores, as plan); the answers do not
+        depend on it.
 
     Every grasp's answer equals grasp.solve(..., method="I", interaction="centroid")
     on it, bit for bit (for n <= 4 the same as the default interaction "paper").

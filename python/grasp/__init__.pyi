@@ -231,5 +231,5 @@ def solve_batch(
     mu: Union[float, ArrayLike] = 0.5,
     load: Optional[ArrayLike] = None,
     *,
-    threads: int = 1,
+    threads: int = 0,
 ) -> BatchSolution: ...

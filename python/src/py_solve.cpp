@@ -99,7 +99,15 @@ std::vector<Contact> contacts_arg(py::handle positions, py::handle normals, py::
   for (py::ssize_t i = 0; i < n; ++i) {
     Contact& c = cs[static_cast<std::size_t>(i)];
     c.p_OC = Eigen::Vector3d(P.data()[3 * i], P.data()[3 * i + 1], P.data()[3 * i + 2]);
-    if (has_normals) c.normal_O = Eigen::Vector3d(N.data()[3 * i], N.data()[3 * i + 1], N.data()[3 * i + 2]);
+    if (has_normals) {  // as the JSON reader: any non-zero length, normalised
+      c.normal_O = Eigen::Vector3d(N.data()[3 * i], N.data()[3 * i + 1], N.data()[3 * i + 2]);
+      const double len = c.normal_O.norm();
+      if (!(std::isfinite(len) && len >= 1e-9))
+        throw InputError("normals[" + std::to_string(i) +
+                         "]: must be finite and of non-zero length; give the outward surface "
+                         "normal, or no normals at all");
+      c.normal_O.normalize();
+    }
     c.mu = m.ndim == 0 ? m.scalar : m.values.data()[i];
   }
   return cs;
@@ -160,15 +168,15 @@ struct BatchOut {
   std::uint8_t* reason{nullptr};
 };
 
-void check_normals(const BatchIn& in, std::size_t g) {
-  for (int j = 0; j < in.n; ++j) {
-    const double* v = in.N + (g * in.n + j) * 3;
-    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (!(std::abs(len - 1.0) <= 1e-6))
-      throw InputError("normals[" + std::to_string(g) + ", " + std::to_string(j) +
-                       "]: must be a finite unit vector, got length " + std::to_string(len) +
-                       "; normalise it");
-  }
+// The length of normal j of grasp g. @throws InputError unless finite and non-zero
+// (any length is taken and normalised, as grasp.solve and the JSON reader do).
+double normal_length(const BatchIn& in, std::size_t g, int j) {
+  const double* v = in.N + (g * in.n + j) * 3;
+  const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(std::isfinite(len) && len >= 1e-9))
+    throw InputError("normals[" + std::to_string(g) + ", " + std::to_string(j) +
+                     "]: must be finite and of non-zero length; give the outward surface normal");
+  return len;
 }
 
 // Solves grasps [first, first + count) into `out`. @throws std::invalid_argument
@@ -207,7 +215,8 @@ void solve_chunk(const BatchIn& in, std::size_t first, std::size_t count, const 
   pack(in, first, count, &b);
   validate_batch(b, first);
   if (in.N)
-    for (std::size_t k = 0; k < count; ++k) check_normals(in, first + k);
+    for (std::size_t k = 0; k < count; ++k)
+      for (int j = 0; j < in.n; ++j) normal_length(in, first + k, j);
   solve_batch(b, &r);
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t g = first + k;
@@ -225,7 +234,9 @@ void solve_chunk(const BatchIn& in, std::size_t first, std::size_t count, const 
       out.slips[gj] = false;
       if (!r.feasible[k]) continue;
       // As the one-grasp solver: the inward component, one sqrt, one division.
-      const double* nv = in.N + 3 * gj;
+      const double* v = in.N + 3 * gj;
+      const double len = normal_length(in, g, j);
+      const double nv[3] = {v[0] / len, v[1] / len, v[2] / len};
       const double Fn = -(Fx * nv[0] + Fy * nv[1] + Fz * nv[2]);
       const double tang = std::sqrt(std::max(Fx * Fx + Fy * Fy + Fz * Fz - Fn * Fn, 0.0));
       const double tan = Fn > 0 ? tang / Fn : (Fn == 0 && tang == 0 ? 0.0 : kNaN);
@@ -396,8 +407,9 @@ void bind_solve(py::module_& m) {
         R"(Solves one grasp's finger forces (Kumar & Waldron, as `grasp solve`).
 
 positions: (n, 3) contact points in the object frame O [m], 2 to 16 contacts.
-normals: (n, 3) OUTWARD unit surface normals, or None (then tan_phi, normal_force
-    and slips are NaN / False: only the paper's predicted friction is known).
+normals: (n, 3) OUTWARD surface normals (any non-zero length: each is normalised,
+    as the JSON reader does), or None (then tan_phi and normal_force are NaN and
+    slips False: only the paper's predicted friction is known).
 mu: friction coefficient, one number or (n,).
 load: the wrench the fingers must apply together, as a dict {"force": [N],
     "point": [m], "couple": [N m]} (the JSON's), or six numbers [fx, fy, fz, mx, my,

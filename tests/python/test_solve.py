@@ -45,6 +45,17 @@ def test_solve_equals_the_cli(root, run_cli):
         assert s.to_dict() == cli
 
 
+def test_normals_of_any_length_are_normalised_as_the_json_reader_does(root):
+    _, positions, normals = hex_nut(root)
+    load = {"force": [0, 0, 10], "couple": [0, 0, 1]}
+    unit = grasp.solve(positions, normals, 0.25, load=load)
+    long = grasp.solve(positions, 3.0 * np.asarray(normals), 0.25, load=load)
+    np.testing.assert_allclose(long.tan_phi, unit.tan_phi, rtol=1e-12)
+    b = grasp.solve_batch(np.array([positions]), 3.0 * np.array([normals]), 0.25,
+                          [0, 0, 10, 0, 0, 1])
+    np.testing.assert_allclose(b.tan_phi[0], unit.tan_phi, rtol=1e-12)
+
+
 def test_an_infeasible_grasp_says_why():
     s = grasp.solve([[0, 0, 0], [1, 0, 0]], [[-1, 0, 0], [1, 0, 0]], 0.5,
                     load=[0, 0, 1, 1, 0, 0])  # a moment about the line through both
@@ -58,6 +69,7 @@ def random_grasps(rng, count, n):
     positions = 0.05 * dirs * rng.uniform(0.8, 1.2, size=(count, n, 1))
     normals = dirs + 0.3 * rng.normal(size=(count, n, 3))
     normals /= np.linalg.norm(normals, axis=2, keepdims=True)
+    normals *= rng.uniform(0.5, 2.0, size=(count, n, 1))  # any length: both normalise
     mu = rng.uniform(0.2, 1.0, size=(count, n))
     force = rng.normal(size=(count, 3)) * 5
     moment = rng.normal(size=(count, 3)) * 0.1
