@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include "batch/batch_json.hpp"
+#include "batch/workers.hpp"
+#include "grasp/io/atomic_file.hpp"
 #include "grasp/common/errors.hpp"
 #include "grasp/common/parallel.hpp"
 
@@ -29,6 +31,7 @@ class RecordFile {
   RecordFile(const RecordFile&) = delete;
   RecordFile& operator=(const RecordFile&) = delete;
   ~RecordFile() { ::close(fd_); }
+  int fd() const { return fd_; }
 
   // Appends the line and a newline, retrying only on EINTR.
   void append(const std::string& record_line) {
@@ -84,13 +87,25 @@ class Tally {
 };
 
 // Counts the complete records of the meshes in the list (the first one of each)
-// and returns those meshes; the output's torn last line is cut.
+// and returns those meshes; the output's torn last line is cut. With retry_errors
+// the error records of listed meshes are removed from the file (atomically), and
+// those meshes are not done.
 std::unordered_set<std::string> resume(const std::vector<std::string>& meshes,
-                                       const std::string& output, Tally* tally) {
+                                       const std::string& output, bool retry_errors,
+                                       Tally* tally) {
   const std::unordered_set<std::string> listed(meshes.begin(), meshes.end());
   std::unordered_set<std::string> done;
-  for (const BatchRecord& r : read_complete_records(output, true))
+  std::string kept;
+  bool dropped = false;
+  for (const BatchRecord& r : read_complete_records(output, true)) {
+    if (retry_errors && !r.ok && listed.count(r.mesh)) {
+      dropped = true;
+      continue;
+    }
+    kept += r.line + "\n";
     if (listed.count(r.mesh) && done.insert(r.mesh).second) tally->add_resumed(r);
+  }
+  if (dropped) write_file_atomically(output, kept);
   return done;
 }
 
@@ -115,25 +130,33 @@ BatchSummary run_batch(const std::vector<std::string>& meshes, const BatchOption
   const auto t0 = Clock::now();
   Tally tally(static_cast<int>(meshes.size()));
   std::unordered_set<std::string> done;
-  if (options.resume) done = resume(meshes, options.output, &tally);
+  if (options.resume) done = resume(meshes, options.output, options.retry_errors, &tally);
   RecordFile file(options.output, options.resume);
 
-  std::vector<const std::string*> todo;
+  std::vector<std::string> todo;
   for (const std::string& m : meshes)
-    if (!done.count(m)) todo.push_back(&m);
+    if (!done.count(m)) todo.push_back(m);
 
   std::mutex mutex;
-  parallel_for(todo.size(), options.threads, [&](std::size_t k) {
-    if (stop.load()) return;
-    PlanRequest request = options.plan;
-    request.mesh_path = *todo[k];
-    request.plan.threads = 1;  // parallel over objects; each plan is then deterministic
-    const BatchRecord record = plan_record(request);
+  const auto write = [&](const BatchRecord& record) {
     std::lock_guard<std::mutex> lock(mutex);
     file.append(record.line);
     tally.add(record);
     if (on_record) on_record(record, tally.summary());
-  });
+  };
+  if (options.isolation == Isolation::kProcess) {
+    BatchOptions workers = options;
+    workers.threads = resolve_threads(options.threads);
+    batch_workers::run_in_workers(todo, workers, stop, {file.fd()}, write);
+  } else {
+    parallel_for(todo.size(), options.threads, [&](std::size_t k) {
+      if (stop.load()) return;
+      PlanRequest request = options.plan;
+      request.mesh_path = todo[k];
+      request.plan.threads = 1;  // parallel over objects; each plan is then deterministic
+      write(plan_record(request));
+    });
+  }
   file.sync();
   return tally.finish(seconds_since(t0));
 }

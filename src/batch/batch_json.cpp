@@ -1,5 +1,7 @@
 #include "batch/batch_json.hpp"
 
+#include <cstring>
+
 #include <nlohmann/json.hpp>
 
 #include "grasp/io/json_io.hpp"
@@ -65,15 +67,28 @@ BatchRecord ok_record(const std::string& mesh, const MeshPlan& plan, double elap
 }
 
 BatchRecord error_record(const std::string& mesh, const std::string& error,
-                         const std::string& cause, const std::string& kind, double elapsed_s) {
+                         const std::string& cause, const std::string& kind, double elapsed_s,
+                         int signal) {
   ordered_json rec;
   rec["mesh"] = mesh;
   rec["status"] = "error";
   rec["error"] = error;
   rec["error_cause"] = cause;
   rec["error_kind"] = kind;
+  if (signal > 0) {
+    rec["signal"] = signal;
+    const char* abbrev = sigabbrev_np(signal);
+    rec["signal_name"] = abbrev ? std::string("SIG") + abbrev : std::to_string(signal);
+  }
   rec["elapsed_s"] = elapsed_s;
   return from_json(rec, rec.dump());
+}
+
+BatchRecord out_of_memory_record(const std::string& mesh, double elapsed_s) {
+  return error_record(mesh,
+                      mesh + ": ran out of memory while planning it (an allocation failed); "
+                             "raise --max-memory, or lower --max-triangles",
+                      "out of memory", "out_of_memory", elapsed_s);
 }
 
 std::optional<BatchRecord> parse_record(const std::string& line) {

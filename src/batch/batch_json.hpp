@@ -14,9 +14,14 @@ namespace grasp::batch_json {
 /// The record of a planned mesh (see BatchRecord for the keys).
 BatchRecord ok_record(const std::string& mesh, const MeshPlan& plan, double elapsed_s);
 
-/// The record of a mesh that could not be planned.
+/// The record of a mesh that could not be planned; a worker killed by a signal adds
+/// "signal" (its number) and "signal_name" ("SIGSEGV").
 BatchRecord error_record(const std::string& mesh, const std::string& error,
-                         const std::string& cause, const std::string& kind, double elapsed_s);
+                         const std::string& cause, const std::string& kind, double elapsed_s,
+                         int signal = 0);
+/// The record of a plan that ran out of memory (std::bad_alloc: under --max-memory,
+/// the worker's address-space limit): kind "out_of_memory".
+BatchRecord out_of_memory_record(const std::string& mesh, double elapsed_s);
 
 /// The record on one line of a JSON Lines file; nullopt when the line is not JSON,
 /// not an object, or lacks a string "mesh" or "status".

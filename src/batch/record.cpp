@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <new>
 #include <sstream>
 #include <stdexcept>
 
@@ -74,6 +75,8 @@ BatchRecord plan_record(const PlanRequest& request) {
   try {
     const MeshPlan plan = plan_mesh(request);
     return batch_json::ok_record(mesh, plan, seconds_since(t0));
+  } catch (const std::bad_alloc&) {
+    return batch_json::out_of_memory_record(mesh, seconds_since(t0));
   } catch (const std::exception& e) {
     const char* kind =
         dynamic_cast<const std::invalid_argument*>(&e) ? "invalid_input" : "internal";

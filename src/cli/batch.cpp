@@ -31,6 +31,10 @@ struct BatchArgs {
   std::string summary;
   std::string csv;
   int threads{0};  // 0: not given
+  Isolation isolation{Isolation::kProcess};
+  double timeout_s{BatchOptions{}.timeout_s};
+  std::size_t max_memory_mb{BatchOptions{}.max_memory_mb};
+  bool retry_errors{false};
   bool resume{false};
   bool overwrite{false};
   bool quiet{false};
@@ -96,6 +100,9 @@ void refuse_existing_output(const BatchArgs& b) {
   if (b.resume && b.overwrite)
     throw std::invalid_argument(
         "--resume keeps the output's records and --overwrite starts it again: give one of them");
+  if (b.retry_errors && !b.resume)
+    throw std::invalid_argument("--retry-errors: give it with --resume (it plans again the "
+                                "objects whose records in the output are errors)");
   std::error_code ec;
   if (!b.resume && !b.overwrite && std::filesystem::exists(b.output, ec))
     throw std::invalid_argument(
@@ -131,6 +138,10 @@ int run_batch_command(const BatchArgs& b) {
   refuse_existing_output(b);
   options.output = b.output;
   options.resume = b.resume;
+  options.retry_errors = b.retry_errors;
+  options.isolation = b.isolation;
+  options.timeout_s = b.timeout_s;
+  options.max_memory_mb = b.max_memory_mb;
   options.threads = b.threads > 0 ? b.threads : threads_from_environment();
 
   Progress progress(b.quiet ? ProgressMode::kNone : b.progress);
@@ -160,6 +171,22 @@ void add_batch_options(CLI::App* cmd, BatchArgs* b) {
                 "No progress and no summary on stderr, only the failures (the records keep "
                 "every warning)");
   cmd->add_option("--csv", b->csv, "Write one CSV row per object here");
+  cmd->add_flag("--retry-errors", b->retry_errors,
+                "With --resume: plan again the objects whose records are errors (by default "
+                "an error record is final, like an ok one)");
+  add_names_option(cmd, "--isolation", b->isolation,
+                   Names<Isolation>{{"process", Isolation::kProcess}, {"none", Isolation::kNone}},
+                   "process: each object in a worker process, so that a crash, hang or memory "
+                   "overrun is that object's error record; none: threads in one process")
+      ->default_str("process");
+  cmd->add_option("--timeout", b->timeout_s,
+                  "Seconds one object may take before its worker is killed (0: no limit)")
+      ->check(CLI::Range(0.0, 1e7))
+      ->default_str("120");
+  cmd->add_option("--max-memory", b->max_memory_mb,
+                  "MiB of address space per worker (RLIMIT_AS; 0: no limit)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 30))
+      ->default_str("4096");
   // Each object is planned on one thread; --threads is the count of objects at once.
   add_plan_options(cmd, &b->plan, /*with_threads=*/false);
   cmd->add_option(

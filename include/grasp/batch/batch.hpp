@@ -17,11 +17,29 @@
 
 namespace grasp {
 
+/// How objects are kept apart.
+enum class Isolation {
+  kProcess,  ///< each object in a worker process: a crash, hang or overrun is its own
+  kNone,     ///< threads in this process: a crash inside a library ends the run
+};
+
 struct BatchOptions {
   PlanRequest plan;    ///< every plan option; mesh_path is set per object
   int threads{1};      ///< objects planned at once (each plan uses one thread); 0: all cores
   std::string output;  ///< the .jsonl file
   bool resume{false};  ///< keep the complete records already in `output`, plan the rest
+  /// With resume: plan again the objects whose records are errors (their old records
+  /// are removed first); without it error records are final, like ok ones.
+  bool retry_errors{false};
+  Isolation isolation{Isolation::kProcess};
+  /// kProcess: a worker planning one object longer than this is killed and the object
+  /// gets a "timeout" record [s]; 0: no limit. The default is some 20 times what a
+  /// 1M-triangle mesh takes on one core.
+  double timeout_s{120};
+  /// kProcess: each worker's address space (RLIMIT_AS) [MiB]; an allocation beyond it
+  /// gives an "out_of_memory" record; 0: no limit. A 1M-triangle plan peaks near
+  /// 0.4 GB resident.
+  std::size_t max_memory_mb{4096};
 };
 
 struct BatchSummary {
@@ -43,8 +61,11 @@ using BatchCallback = std::function<void(const BatchRecord&, const BatchSummary&
 /// Plans every mesh not yet recorded in options.output (all of them unless
 /// options.resume) and appends one record a line, each line written whole with
 /// one write(2) loop and the file fsynced at the end. Once `stop` is true no new
-/// object is started (objects in flight finish). The records are those of
-/// plan_record, one thread per plan, so they do not depend on options.threads.
+/// object is started; objects in flight finish (kNone) or are killed and left for
+/// --resume (kProcess). The records are those of plan_record, one thread per plan,
+/// so they do not depend on options.threads or the isolation; with kProcess a
+/// crash, a time-out or a memory overrun is the object's error record. kProcess
+/// forks: call it from a process that runs no other thread.
 /// @throws std::invalid_argument for a resumed output that is not a record file,
 ///   OutputError when the output cannot be opened, written or synced.
 BatchSummary run_batch(const std::vector<std::string>& meshes, const BatchOptions& options,

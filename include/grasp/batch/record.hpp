@@ -24,7 +24,10 @@ struct BatchRecord {
   bool ok{false};                    ///< "status": "ok" (planned; grasps may be none)
   std::string error;                 ///< the message, when not ok
   std::string error_cause;           ///< its gist, to group failures ("cannot open"), when not ok
-  std::string error_kind;            ///< "invalid_input" or "internal", when not ok
+  /// When not ok: "invalid_input", "internal", or from a worker process "crashed"
+  /// (the record's "signal" and "signal_name" say by which signal), "timeout",
+  /// "out_of_memory".
+  std::string error_kind;
   double elapsed_s{0};               ///< [s] wall clock of the plan
   std::size_t triangles{0};          ///< of the checked mesh, when ok
   int grasps{0};                     ///< grasps in the record (at most --top)
@@ -38,7 +41,8 @@ std::ostream& operator<<(std::ostream& os, const BatchRecord& r);
 
 /// Plans one mesh (request.mesh_path) and records the outcome; a mesh that cannot
 /// be planned gives an error record ("invalid_input" for std::invalid_argument and
-/// its kinds, else "internal"), not an exception.
+/// its kinds, "out_of_memory" for std::bad_alloc, else "internal"), not an
+/// exception.
 BatchRecord plan_record(const PlanRequest& request);
 
 /// The complete records of a JSON Lines file, in file order. A torn last line (no
