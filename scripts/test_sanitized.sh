@@ -14,4 +14,5 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DGRASP_SANITIZE=ON -DGR
 cmake --build build-sanitize -j"$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export GRASP_SANITIZED=1  # tests that must expect the sanitizers' own behaviour read it
 ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)"

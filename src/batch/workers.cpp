@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -130,6 +131,16 @@ bool write_all(int fd, const std::string& s) {
   }
 }
 
+// The process's address space now [bytes] (/proc/self/statm's first field).
+rlim_t mapped_bytes() {
+  unsigned long long pages = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%llu", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  return static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+}
+
 // ---- the parent's side ---------------------------------------------------------
 
 struct Worker {
@@ -206,7 +217,10 @@ class Pool {
     ::close(down[1]);
     ::close(up[0]);
     if (options_.max_memory_mb > 0) {
-      const rlim_t bytes = static_cast<rlim_t>(options_.max_memory_mb) << 20;
+      // On top of what the worker has mapped at its start (the program and its
+      // libraries; under AddressSanitizer, its shadow memory), so that the limit is
+      // what one object may use.
+      const rlim_t bytes = mapped_bytes() + (static_cast<rlim_t>(options_.max_memory_mb) << 20);
       const rlimit limit{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &limit);
     }

@@ -183,9 +183,8 @@ void add_batch_options(CLI::App* cmd, BatchArgs* b) {
                   "Seconds one object may take before its worker is killed (0: no limit)")
       ->check(CLI::Range(0.0, 1e7))
       ->default_str("120");
-  cmd->add_option("--max-memory", b->max_memory_mb,
-                  "MiB of address space per worker (RLIMIT_AS; 0: no limit)")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 30))
+  add_count_option(cmd, "--max-memory", &b->max_memory_mb, 0, std::uint64_t{1} << 30,
+                   "MiB of address space a worker may add to its start (RLIMIT_AS; 0: no limit)")
       ->default_str("4096");
   // Each object is planned on one thread; --threads is the count of objects at once.
   add_plan_options(cmd, &b->plan, /*with_threads=*/false);

@@ -1,5 +1,6 @@
 #include "cli/common.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -43,6 +44,25 @@ void emit(const std::string& text, const std::string& output) {
   } else {
     write_file_atomically(output, text);
   }
+}
+
+CLI::Option* add_count_option(CLI::App* cmd, const std::string& name, std::uint64_t* target,
+                              std::uint64_t lo, std::uint64_t hi, const std::string& help) {
+  return cmd
+      ->add_option_function<std::string>(
+          name,
+          [=](const std::string& text) {
+            std::uint64_t v = 0;
+            const char* end = text.data() + text.size();
+            const auto r = std::from_chars(text.data(), end, v);
+            if (text.empty() || r.ec != std::errc() || r.ptr != end || v < lo || v > hi)
+              throw std::invalid_argument(name + ": must be a whole number in [" +
+                                          std::to_string(lo) + ", " + std::to_string(hi) +
+                                          "], got '" + text + "'");
+            *target = v;
+          },
+          help)
+      ->type_name("UINT");
 }
 
 CLI::Option* add_triple_option(CLI::App* cmd, const std::string& name,

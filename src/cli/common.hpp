@@ -2,6 +2,7 @@
 // Shared by the grasp executable's files: exit codes, the subcommands, and the
 // option helpers that sit on top of CLI11.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -59,6 +60,12 @@ CLI::Option* add_names_option(CLI::App* cmd, const std::string& name, Target& ta
       ->transform(CLI::IsMember(keys))
       ->type_name("TEXT");
 }
+
+// A whole-number option in [lo, hi], read as digits only: "-1" or a number past the
+// type's range is an error naming the option ("--seed: must be a whole number in [0,
+// 18446744073709551615], got '-1'"), not a wrapped value.
+CLI::Option* add_count_option(CLI::App* cmd, const std::string& name, std::uint64_t* target,
+                              std::uint64_t lo, std::uint64_t hi, const std::string& help);
 
 // An "X,Y,Z" option; set() receives the three numbers. Anything else throws
 // std::invalid_argument from the parse, naming the option ("--gravity: '1,2' is not

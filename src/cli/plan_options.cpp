@@ -1,8 +1,10 @@
 #include "cli/plan_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "cli/common.hpp"
@@ -17,6 +19,7 @@ namespace {
 template <class Weights>
 Weights parse_weights(const char* option, const std::vector<std::string>& items) {
   Weights w;
+  std::vector<std::string> seen;
   for (const std::string& item : items) {
     if (item.empty()) continue;
     const auto eq = item.find('=');
@@ -29,6 +32,10 @@ Weights parse_weights(const char* option, const std::vector<std::string>& items)
     } catch (const std::exception&) {
       throw std::invalid_argument(std::string(option) + ": " + name + ": not a number");
     }
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      throw std::invalid_argument(std::string(option) + ": " + name +
+                                  " is given twice; give each term once");
+    seen.push_back(name);
     set_weight(&w, name, value, Spelling::kCli);
   }
   return w;
@@ -58,7 +65,9 @@ void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
       "--scale",
       [&r](double v) { r.scale = positive(v, "--scale", "metres per file unit, e.g. 0.001"); },
       "Metres per mesh unit (overrides --units)");
-  cmd->add_option("--max-triangles", r.max_triangles, "Refuse meshes with more triangles")
+  static_assert(std::is_same_v<std::size_t, std::uint64_t>, "size_t is the 64-bit count");
+  add_count_option(cmd, "--max-triangles", &r.max_triangles, 1,
+                   1'000'000'000'000, "Refuse meshes with more triangles")
       ->default_str("5000000");
   cmd->add_option_function<double>(
       "--mass", [&r](double v) { r.mass = positive(v, "--mass", "kilograms, e.g. 0.35"); },
@@ -89,7 +98,8 @@ void add_sampling_options(CLI::App* cmd, PlanArgs* a) {
   cmd->add_option("--candidates", p.sampler.candidates, "Candidate contact sets to make")
       ->check(CLI::Range(1, 10'000'000))
       ->default_str("1000");
-  cmd->add_option("--seed", p.sampler.seed, "Random seed")->default_str("0");
+  add_count_option(cmd, "--seed", &p.sampler.seed, 0, UINT64_MAX, "Random seed")
+      ->default_str("0");
   cmd->add_option_function<double>(
          "--mu", [&p](double v) { p.sampler.mu = positive(v, "--mu", "e.g. 0.5"); },
          "Friction coefficient at every fingertip")

@@ -1,5 +1,6 @@
 #include "grasp/plan/options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -167,6 +168,21 @@ void check_request(const PlanRequest& r, Spelling spelling) {
   c.positive(p.sampler.mu, "mu", "e.g. 0.5");
   if (p.sampler.strategies.empty())
     throw InputError(option_name("strategies", spelling) + ": give at least one strategy");
+  for (std::size_t i = 0; i < p.sampler.strategies.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (p.sampler.strategies[i] == p.sampler.strategies[j])
+        throw InputError(option_name("strategies", spelling) + ": " +
+                         to_string(p.sampler.strategies[i]) +
+                         " is given twice; give each strategy once");
+  const bool antipodal_only =
+      std::all_of(p.sampler.strategies.begin(), p.sampler.strategies.end(),
+                  [](Strategy s) { return s == Strategy::kAntipodal; });
+  if (antipodal_only && p.sampler.fingers != 2)
+    throw InputError(option_name("strategies", spelling) +
+                     ": antipodal makes two-finger grasps only, and " +
+                     option_name("fingers", spelling) + " is " +
+                     std::to_string(p.sampler.fingers) +
+                     "; add random or symmetric, or plan with 2 fingers");
   c.within(p.safety_factor, 1, 100, "safety", "1 = the paper exactly");
   c.within(p.top, 1, 1e6, "top");
   c.within(p.refine, 1, 1e6, "refine");

@@ -36,9 +36,9 @@ struct BatchOptions {
   /// gets a "timeout" record [s]; 0: no limit. The default is some 20 times what a
   /// 1M-triangle mesh takes on one core.
   double timeout_s{120};
-  /// kProcess: each worker's address space (RLIMIT_AS) [MiB]; an allocation beyond it
-  /// gives an "out_of_memory" record; 0: no limit. A 1M-triangle plan peaks near
-  /// 0.4 GB resident.
+  /// kProcess: the address space each worker may add to what it has mapped at its
+  /// start (RLIMIT_AS) [MiB]; an allocation beyond it gives an "out_of_memory"
+  /// record; 0: no limit. A 1M-triangle plan peaks near 0.4 GB resident.
   std::size_t max_memory_mb{4096};
 };
 
