@@ -41,21 +41,6 @@ Weights parse_weights(const char* option, const std::vector<std::string>& items)
   return w;
 }
 
-std::string format_number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-// v when it is a positive finite number. @throws std::invalid_argument naming the
-// option, the value and what it should be.
-double positive(double v, const char* option, const char* what) {
-  if (!(std::isfinite(v) && v > 0))
-    throw std::invalid_argument(std::string(option) + ": must be a positive finite number (" +
-                                what + "), got " + format_number(v));
-  return v;
-}
-
 void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
   PlanRequest& r = a->request;
   cmd->add_option("--units", r.units, "Units of the mesh file: m, cm, mm or in")
@@ -63,19 +48,16 @@ void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
       ->default_str("m");
   cmd->add_option_function<double>(
       "--scale",
-      [&r](double v) { r.scale = positive(v, "--scale", "metres per file unit, e.g. 0.001"); },
+      [&r](double v) { r.scale = v; },
       "Metres per mesh unit (overrides --units)");
   static_assert(std::is_same_v<std::size_t, std::uint64_t>, "size_t is the 64-bit count");
   add_count_option(cmd, "--max-triangles", &r.max_triangles, 1,
                    1'000'000'000'000, "Refuse meshes with more triangles")
       ->default_str("5000000");
   cmd->add_option_function<double>(
-      "--mass", [&r](double v) { r.mass = positive(v, "--mass", "kilograms, e.g. 0.35"); },
+      "--mass", [&r](double v) { r.mass = v; },
       "Object mass [kg] (default: density x volume)");
-  cmd->add_option_function<double>(
-         "--density",
-         [&r](double v) { r.density = positive(v, "--density", "kg/m^3, e.g. 1000 for water"); },
-         "Density [kg/m^3] when --mass is not given")
+  cmd->add_option("--density", r.density, "Density [kg/m^3] when --mass is not given")
       ->default_str("1000");
   add_triple_option(
       cmd, "--gravity", [&r](const Eigen::Vector3d& g) { r.gravity_O = g; },
@@ -100,19 +82,10 @@ void add_sampling_options(CLI::App* cmd, PlanArgs* a) {
       ->default_str("1000");
   add_count_option(cmd, "--seed", &p.sampler.seed, 0, UINT64_MAX, "Random seed")
       ->default_str("0");
-  cmd->add_option_function<double>(
-         "--mu", [&p](double v) { p.sampler.mu = positive(v, "--mu", "e.g. 0.5"); },
-         "Friction coefficient at every fingertip")
+  cmd->add_option("--mu", p.sampler.mu, "Friction coefficient at every fingertip, (0, 10]")
       ->default_str("0.5");
-  cmd->add_option_function<double>(
-         "--safety",
-         [&p](double v) {
-           if (!(v >= 1.0 && v <= 100.0))
-             throw std::invalid_argument(
-                 "--safety: must be in [1, 100] (1 = the paper exactly), got " + format_number(v));
-           p.safety_factor = v;
-         },
-         "Squeeze for mu/SAFETY, judge slip against mu (1 = the paper exactly)")
+  cmd->add_option("--safety", p.safety_factor,
+                  "Squeeze for mu/SAFETY, judge slip against mu (1 = the paper exactly)")
       ->default_str("1.25");
   cmd->add_option("--hand", a->hand,
                   "Hand preset (three-finger, parallel-jaw) or JSON file; default by --fingers");

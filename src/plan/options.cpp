@@ -53,8 +53,8 @@ void set_term(Weights* w, const std::string& term, double value, Spelling spelli
   const std::string option = option_name(t.option, spelling);
   for (const auto& [name, member] : t.terms) {
     if (term != name) continue;
-    if (!(std::isfinite(value) && value >= 0))
-      throw InputError(option + ": " + term + ": must be a finite number >= 0, got " +
+    if (!(value >= 0 && value <= 1e6))
+      throw InputError(option + ": " + term + ": must be a number in [0, 1e6], got " +
                        number_text(value));
     w->*member = value;
     return;
@@ -68,9 +68,9 @@ void check_weights(const Weights& w, Spelling spelling) {
   double total = 0;
   for (const auto& [name, member] : t.terms) {
     const double v = w.*member;
-    if (!(std::isfinite(v) && v >= 0))
+    if (!(v >= 0 && v <= 1e6))
       throw InputError(option_name(t.option, spelling) + ": " + name +
-                       ": must be a finite number >= 0, got " + number_text(v));
+                       ": must be a number in [0, 1e6], got " + number_text(v));
     total += v;
   }
   if (!(total > 0))
@@ -82,9 +82,11 @@ class RequestCheck {
  public:
   explicit RequestCheck(Spelling spelling) : spelling_(spelling) {}
 
-  void positive(double v, const char* option, const char* what) const {
-    if (!(std::isfinite(v) && v > 0))
-      fail(option, std::string("must be a positive finite number (") + what + ")", v);
+  // v in (0, hi]: the upper bounds keep the arithmetic far from overflow.
+  void positive(double v, double hi, const char* option, const char* what) const {
+    if (!(v > 0 && v <= hi))
+      fail(option,
+           "must be a positive number, at most " + number_text(hi) + " (" + what + ")", v);
   }
   void within(double v, double lo, double hi, const char* option, const char* what = "") const {
     if (!(v >= lo && v <= hi))
@@ -93,11 +95,13 @@ class RequestCheck {
                (*what != '\0' ? std::string(" (") + what + ")" : ""),
            v);
   }
-  void finite(const Eigen::Vector3d& v, const char* option) const {
+  // Each component finite and within [-hi, hi].
+  void bounded(const Eigen::Vector3d& v, double hi, const char* option, const char* what) const {
     for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(v[i]))
+      if (!(std::abs(v[i]) <= hi))
         throw InputError(option_name(option, spelling_) + ": component " + std::to_string(i) +
-                         " must be a finite number, got " + number_text(v[i]));
+                         " must be a number within +-" + number_text(hi) + " (" + what +
+                         "), got " + number_text(v[i]));
   }
 
  private:
@@ -108,16 +112,16 @@ class RequestCheck {
 };
 
 void check_mesh_and_load(const PlanRequest& r, const RequestCheck& c) {
-  if (r.scale) c.positive(*r.scale, "scale", "metres per file unit, e.g. 0.001");
+  if (r.scale) c.positive(*r.scale, 1e6, "scale", "metres per file unit, e.g. 0.001");
   c.within(static_cast<double>(r.max_triangles), 1, 1e12, "max_triangles");
-  if (r.mass) c.positive(*r.mass, "mass", "kilograms, e.g. 0.35");
-  c.positive(r.density, "density", "kg/m^3, e.g. 1000 for water");
-  c.finite(r.gravity_O, "gravity");
-  if (r.com_O) c.finite(*r.com_O, "com");
+  if (r.mass) c.positive(*r.mass, 1e6, "mass", "kilograms, e.g. 0.35");
+  c.positive(r.density, 1e6, "density", "kg/m^3, e.g. 1000 for water");
+  c.bounded(r.gravity_O, 1e4, "gravity", "m/s^2");
+  if (r.com_O) c.bounded(*r.com_O, 1e6, "com", "m");
   if (r.load) {
-    c.finite(r.load->force_O, "load");
-    c.finite(r.load->p_OP, "load");
-    c.finite(r.load->couple_O, "load");
+    c.bounded(r.load->force_O, kMaxLoad, "load", "force [N]");
+    c.bounded(r.load->p_OP, kMaxCoordinate, "load", "point [m]");
+    c.bounded(r.load->couple_O, kMaxLoad, "load", "couple [N m]");
   }
 }
 
@@ -165,7 +169,7 @@ void check_request(const PlanRequest& r, Spelling spelling) {
   const PlanOptions& p = r.plan;
   c.within(p.sampler.fingers, 2, kMaxFingers, "fingers");
   c.within(p.sampler.candidates, 1, 1e7, "candidates");
-  c.positive(p.sampler.mu, "mu", "e.g. 0.5");
+  c.positive(p.sampler.mu, 10, "mu", "the friction coefficient, e.g. 0.5");
   if (p.sampler.strategies.empty())
     throw InputError(option_name("strategies", spelling) + ": give at least one strategy");
   for (std::size_t i = 0; i < p.sampler.strategies.size(); ++i)
@@ -189,7 +193,7 @@ void check_request(const PlanRequest& r, Spelling spelling) {
   c.within(p.threads, 0, 1024, "threads", "0: all cores");
   c.within(p.lp_pyramid_sides, 3, 4096, "lp_pyramid_sides");
   c.within(p.quality_pyramid_sides, 3, 64, "quality_pyramid_sides");
-  c.positive(p.solve.feasibility_tolerance, "feasibility_tolerance", "e.g. 1e-9");
+  c.positive(p.solve.feasibility_tolerance, 0.1, "feasibility_tolerance", "e.g. 1e-9");
   check_weights(p.weights, spelling);
   check_weights(p.ranking, spelling);
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -50,6 +51,41 @@ void describe_loaded(const PlanRequest& req, const LoadOptions& lo, const LoadRe
   info.reoriented = check.reoriented;
   info.components = check.components;
   info.degenerate_dropped = report.degenerate_dropped;
+}
+
+// A warning when the object's size is outside what a hand grasps (under 5 mm or
+// over 2 m across): usually the wrong unit. Names the unit that would make it
+// 1 cm to 1 m, if one does.
+std::optional<std::string> size_warning(const MeshInfo& info) {
+  const double across = (info.bbox_max_O - info.bbox_min_O).maxCoeff();  // [m]
+  if (!(across < 0.005 || across > 2.0)) return std::nullopt;
+  std::ostringstream os;
+  os.precision(3);
+  os << info.file << ": the object is "
+     << (across >= 1.0 ? across : across * 1000) << (across >= 1.0 ? " m" : " mm") << " across, "
+     << (across < 0.005 ? "smaller" : "larger") << " than a hand grasps";
+  // The unit that makes the object nearest 10 cm across, of those giving 1 cm to 1 m.
+  const double per_unit = info.scale;  // metres per file unit as read
+  const char* best = nullptr;
+  double best_distance = 0;
+  for (const char* unit : {"mm", "cm", "in", "m"}) {
+    const double as_unit = across / per_unit * units_to_metres(unit);
+    const double distance = std::abs(std::log10(as_unit / 0.1));
+    if (as_unit >= 0.01 && as_unit <= 1.0 && units_to_metres(unit) != per_unit &&
+        (best == nullptr || distance < best_distance)) {
+      best = unit;
+      best_distance = distance;
+    }
+  }
+  if (best != nullptr) {
+    const std::string u = best;
+    os << "; it looks like "
+       << (u == "mm" ? "millimetres" : u == "cm" ? "centimetres" : u == "in" ? "inches" : "metres")
+       << ": try --units " << u;
+    return os.str();
+  }
+  os << "; check --units or --scale";
+  return os.str();
 }
 
 // Whether a volume is a solid's, not rounding off zero (flat or self-cancelling).
@@ -214,6 +250,7 @@ LoadedMesh load_plan_mesh(const PlanRequest& req) {
   for (const std::string& w : report.warnings) loaded.warnings.push_back(req.mesh_path + ": " + w);
   const MeshCheck check = check_and_orient(&loaded.mesh);
   describe_loaded(req, lo, report, loaded.mesh, check, &loaded.info);
+  if (const auto w = size_warning(loaded.info)) loaded.warnings.push_back(*w);
   loaded.info.sha256 = sha256_file(req.mesh_path);
   loaded.seconds = seconds_since(t);
   return loaded;

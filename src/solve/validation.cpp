@@ -29,15 +29,28 @@ void check_problem(const Contact* contacts, int n, const Wrench& load,
       fail(os.str());
     }
   };
-  if (!load.force_O.allFinite()) check_finite(load.force_O, "load.force");
-  if (!load.p_OP.allFinite()) check_finite(load.p_OP, "load.point");
-  if (!load.couple_O.allFinite()) check_finite(load.couple_O, "load.couple");
+  // Within +-limit (false for NaN and infinities too); else the message.
+  auto check_range = [&](const Vector3d& v, double limit, const std::string& field,
+                         const char* unit, const char* fix) {
+    if ((v.cwiseAbs().array() <= limit).all()) return;  // false for NaN too
+    check_finite(v, field);
+    std::ostringstream os;
+    os << field << ": out of range: each component must be within +-" << limit << " " << unit
+       << ", got [" << v.transpose() << "]; " << fix;
+    fail(os.str());
+  };
+  check_range(load.force_O, kMaxLoad, "load.force", "N", "give the load in newtons");
+  check_range(load.p_OP, kMaxCoordinate, "load.point", "m",
+              "place the origin near the object, in metres");
+  check_range(load.couple_O, kMaxLoad, "load.couple", "N m", "give the couple in newton metres");
   double extent = 0.0;
   for (int i = 0; i < n; ++i) extent = std::max(extent, contacts[i].p_OC.cwiseAbs().maxCoeff());
   for (int i = 0; i < n; ++i) {
     // Built only for a message: the batch checks millions of contacts.
     auto name = [i] { return "contacts[" + std::to_string(i) + "]"; };
-    if (!contacts[i].p_OC.allFinite()) check_finite(contacts[i].p_OC, name() + ".position");
+    if (!(contacts[i].p_OC.cwiseAbs().array() <= kMaxCoordinate).all())
+      check_range(contacts[i].p_OC, kMaxCoordinate, name() + ".position", "m",
+                  "place the origin near the object, in metres");
     if (contacts[i].has_normal()) {
       if (!contacts[i].normal_O.allFinite())
         check_finite(contacts[i].normal_O, name() + ".normal");
@@ -92,7 +105,10 @@ namespace {
 // farther apart than the coincidence bound with 1e-6 to spare. Anything else goes
 // to check_problem itself, which decides and words the message.
 bool clearly_valid(const GraspBatch& b, std::size_t g) {
-  bool ok = std::isfinite(b.fx[g] + b.fy[g] + b.fz[g] + b.mx[g] + b.my[g] + b.mz[g]);
+  // |x| <= limit is false for NaN and infinities too.
+  bool ok = std::max({std::abs(b.fx[g]), std::abs(b.fy[g]), std::abs(b.fz[g]), std::abs(b.mx[g]),
+                      std::abs(b.my[g]), std::abs(b.mz[g])}) <= kMaxLoad &&
+            std::isfinite(b.fx[g] + b.fy[g] + b.fz[g] + b.mx[g] + b.my[g] + b.mz[g]);
   double extent = 0.0;
   for (int j = 0; j < b.n; ++j) {
     const std::size_t k = b.at(j, g);
@@ -100,6 +116,7 @@ bool clearly_valid(const GraspBatch& b, std::size_t g) {
           (b.mu[k] < std::numeric_limits<double>::infinity());
     extent = std::max({extent, std::abs(b.px[k]), std::abs(b.py[k]), std::abs(b.pz[k])});
   }
+  ok &= extent <= kMaxCoordinate;
   const double bound = 1e-12 * std::max(extent, 1e-300) * (1.0 + 1e-6);
   for (int i = 1; i < b.n; ++i)
     for (int j = 0; j < i; ++j) {

@@ -141,7 +141,7 @@ run "nan mass" 2 "--mass" plan "$root/meshes/box.obj" --mass nan
 run "zero scale" 2 "--scale" plan "$root/meshes/box.obj" --scale 0
 run "negative scale" 2 "--scale" plan "$root/meshes/box.obj" --scale -0.001
 run "nan density" 2 "--density" plan "$root/meshes/box.obj" --density nan
-run "nan mu" 2 "--mu: must be a positive finite number" plan "$root/meshes/box.obj" --mu nan
+run "nan mu" 2 "--mu: must be a positive number, at most 10" plan "$root/meshes/box.obj" --mu nan
 run "infinite mu" 2 "--mu" plan "$root/meshes/box.obj" --mu inf
 run "nan safety" 2 "--safety: must be in [1, 100]" plan "$root/meshes/box.obj" --safety nan
 run "safety below 1" 2 "--safety" plan "$root/meshes/box.obj" --safety 0.5

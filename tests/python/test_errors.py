@@ -21,6 +21,10 @@ LOAD = {"force": [0, 0, 1]}
     (lambda: grasp.solve([GOOD[0], GOOD[0], GOOD[2]], load=LOAD), "positions[1]: coincides"),
     (lambda: grasp.solve(GOOD, load={"force": [0, 0, np.inf]}), "load: force must be finite"),
     (lambda: grasp.solve(GOOD, load={"forse": [0, 0, 1]}), "load: unknown key 'forse'"),
+    (lambda: grasp.solve([[1e300, 0, 0]] + GOOD[1:], load=LOAD), "positions[0]: out of range"),
+    (lambda: grasp.solve(GOOD, load={"force": [0, 0, 1e300]}), "load.force: out of range"),
+    (lambda: grasp.solve_batch(np.array([GOOD, GOOD, [[0, 0, 1e300]] + GOOD[1:]]), None, 0.5,
+                               np.zeros(6)), "positions[2, 0]: out of range"),
     (lambda: grasp.solve(GOOD, load=[0, 0, 1]), "load: must have shape (6,)"),
     (lambda: grasp.solve(GOOD, load=LOAD, method="III"), "method: unknown value 'III'; use I, II"),
     (lambda: grasp.solve(GOOD, load=LOAD, interaction="x"), "interaction: unknown value"),
@@ -57,9 +61,11 @@ def mug(root):
 
 
 @pytest.mark.parametrize("kwargs,field", [
-    (dict(mu=0), "mu: must be a positive finite number"),
+    (dict(mu=0), "mu: must be a positive number, at most 10"),
+    (dict(mu=1e300), "mu: must be a positive number, at most 10"),
     (dict(mu="a lot"), "mu: must be a number, got 'a lot'"),
-    (dict(mass=-1), "mass: must be a positive finite number"),
+    (dict(mass=-1), "mass: must be a positive number"),
+    (dict(gravity=[0, 0, 1e300]), "gravity: component 2 must be a number within +-10000"),
     (dict(density=np.inf), "density"),
     (dict(fingers=7), "fingers: must be an integer in [2, 5], got 7"),
     (dict(fingers=3.0), "fingers: must be an integer"),

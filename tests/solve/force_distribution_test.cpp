@@ -298,6 +298,28 @@ TEST(ForceDistribution, ValidateNamesTheOffendingField) {
   Wrench w = hex_nut_load();
   w.couple_O.y() = kNaN;
   expect_message(cs, w, "load.couple");
+  // Magnitudes that would overflow the arithmetic are out of range, not "coincident"
+  // or silently infinite.
+  bad = cs;
+  bad[0].p_OC.x() = 1e300;
+  expect_message(bad, hex_nut_load(), "contacts[0].position: out of range");
+  bad = cs;
+  bad[2].p_OC.z() = -2e6;
+  expect_message(bad, hex_nut_load(), "within +-1e+06 m");
+  w = hex_nut_load();
+  w.force_O.z() = 1e300;
+  expect_message(cs, w, "load.force: out of range");
+  w = hex_nut_load();
+  w.p_OP.x() = 1e7;
+  expect_message(cs, w, "load.point: out of range");
+  w = hex_nut_load();
+  w.couple_O.x() = -1e13;
+  expect_message(cs, w, "load.couple: out of range");
+  w = hex_nut_load();
+  w.force_O.z() = kMaxLoad;  // the limits themselves are taken
+  bad = cs;
+  bad[0].p_OC.x() = kMaxCoordinate;
+  validate_problem(bad.data(), 3, w);
   std::vector<Contact> many(kMaxContacts + 1, cs[0]);
   for (int i = 0; i <= kMaxContacts; ++i) many[i].p_OC.z() = i;
   expect_message(many, hex_nut_load(), "at most");

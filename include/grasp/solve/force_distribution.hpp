@@ -20,6 +20,12 @@ namespace grasp {
 
 /// Largest number of contacts the allocation-free solver takes.
 inline constexpr int kMaxContacts = 16;
+/// The magnitudes validate_problem takes: coordinates (contact positions, the load's
+/// point) within +-kMaxCoordinate [m] of the origin, and the load's force and couple
+/// components within +-kMaxLoad [N, N m]. Far beyond any grasp, and far from where
+/// the arithmetic overflows; larger values are refused as out of range.
+inline constexpr double kMaxCoordinate = 1e6;
+inline constexpr double kMaxLoad = 1e12;
 
 /// One fingertip point contact, in the object frame O.
 struct Contact {
