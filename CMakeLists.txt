@@ -145,7 +145,7 @@ if(GRASP_BUILD_TESTS)
   gtest_discover_tests(grasp_alloc_tests DISCOVERY_TIMEOUT 60)
 
   # End-to-end tests of the executable: exit codes, messages, atomic output.
-  foreach(cli solve plan batch batch_isolation view export summary)
+  foreach(cli solve plan batch batch_isolation options view export summary)
     add_test(NAME cli_${cli} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_${cli}_test.sh
              $<TARGET_FILE:grasp> ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()

@@ -77,8 +77,7 @@ Wrench wrench_arg(py::handle arg, const std::string& field) {
   const char* parts[] = {"force", "point", "couple"};
   const Eigen::Vector3d* vs[] = {&w.force_O, &w.p_OP, &w.couple_O};
   for (int i = 0; i < 3; ++i)
-    if (!vs[i]->allFinite())
-      throw InputError(field + ": " + parts[i] + " must be finite numbers");
+    if (!vs[i]->allFinite()) throw InputError(field + ": " + parts[i] + " must be finite numbers");
   return w;
 }
 

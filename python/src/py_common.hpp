@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include <Eigen/Core>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <Eigen/Core>
 
 #include "grasp/solve/wrench.hpp"
 

@@ -36,8 +36,8 @@ std::string path_arg(py::handle path, const char* field) {
                    py::repr(path).cast<std::string>());
 }
 
-Mesh load(py::handle path, const std::optional<std::string>& units,
-          std::optional<double> scale, std::optional<std::size_t> max_triangles) {
+Mesh load(py::handle path, const std::optional<std::string>& units, std::optional<double> scale,
+          std::optional<std::size_t> max_triangles) {
   PlanRequest req;
   req.mesh_path = path_arg(path, "path");
   if (units) req.units = *units;
@@ -81,17 +81,19 @@ void bind_mesh(py::module_& m) {
           "(T, 3) int32 vertex indices, read-only, counter-clockwise from outside when closed.")
       .def_property_readonly("file", [](const Mesh& s) { return s.info().file; })
       .def_property_readonly("sha256", [](const Mesh& s) { return s.info().sha256; })
-      .def_property_readonly("format", [](const Mesh& s) { return s.info().format; },
-                             "assimp's format id, e.g. 'obj'.")
+      .def_property_readonly(
+          "format", [](const Mesh& s) { return s.info().format; },
+          "assimp's format id, e.g. 'obj'.")
       .def_property_readonly("units", [](const Mesh& s) { return s.info().units; })
-      .def_property_readonly("scale", [](const Mesh& s) { return s.info().scale; },
-                             "Metres per file unit.")
+      .def_property_readonly(
+          "scale", [](const Mesh& s) { return s.info().scale; }, "Metres per file unit.")
       .def_property_readonly("bbox_min", [](const Mesh& s) { return vec3(s.info().bbox_min_O); })
       .def_property_readonly("bbox_max", [](const Mesh& s) { return vec3(s.info().bbox_max_O); })
-      .def_property_readonly("closed", [](const Mesh& s) { return s.info().closed; },
-                             "Bounds a solid: every edge has two triangles, oriented outward.")
-      .def_property_readonly("watertight", [](const Mesh& s) { return s.info().watertight; },
-                             "Closed and manifold.")
+      .def_property_readonly(
+          "closed", [](const Mesh& s) { return s.info().closed; },
+          "Bounds a solid: every edge has two triangles, oriented outward.")
+      .def_property_readonly(
+          "watertight", [](const Mesh& s) { return s.info().watertight; }, "Closed and manifold.")
       .def_property_readonly("reoriented", [](const Mesh& s) { return s.info().reoriented; })
       .def_property_readonly("components", [](const Mesh& s) { return s.info().components; })
       .def_property_readonly("degenerate_dropped",
@@ -148,8 +150,9 @@ double tan_phi(const PlannedGrasp& g, int i) {
 HandModel hand_arg(py::handle hand) {
   if (py::isinstance<py::str>(hand)) return load_hand(hand.cast<std::string>());
   if (py::isinstance<py::dict>(hand)) return parse_hand_json(json_dumps(hand), "hand");
-  throw InputError("hand: must be a preset name ('three-finger', 'parallel-jaw'), a hand "
-                   "file's path, or a dict of hand fields");
+  throw InputError(
+      "hand: must be a preset name ('three-finger', 'parallel-jaw'), a hand "
+      "file's path, or a dict of hand fields");
 }
 
 Eigen::Vector3d vec3_arg(py::handle v, const std::string& field) {
@@ -163,8 +166,7 @@ Weights weights_arg(py::handle arg, const char* field) {
   if (arg.is_none()) return w;
   if (!py::isinstance<py::dict>(arg))
     throw InputError(std::string(field) + ": must be a dict of term: weight");
-  for (const auto& item : py::reinterpret_borrow<py::dict>(arg))
-  {
+  for (const auto& item : py::reinterpret_borrow<py::dict>(arg)) {
     const std::string term = py::str(item.first);
     set_weight(&w, term, number_arg(item.second, (std::string(field) + "." + term).c_str()),
                Spelling::kPython);
@@ -231,8 +233,8 @@ void mesh_kwargs(const PlanKwargs& k, PlanRequest* r) {
   if (!k.units.is_none()) r->units = text_arg(k.units, "units");
   if (!k.scale.is_none()) r->scale = number_arg(k.scale, "scale");
   if (!k.max_triangles.is_none())
-    r->max_triangles =
-        static_cast<std::size_t>(integer_arg(k.max_triangles, "max_triangles", 1, 1'000'000'000'000));
+    r->max_triangles = static_cast<std::size_t>(
+        integer_arg(k.max_triangles, "max_triangles", 1, 1'000'000'000'000));
   if (!k.mass.is_none()) r->mass = number_arg(k.mass, "mass");
   r->density = number_arg(k.density, "density");
   r->gravity_O = vec3_arg(k.gravity, "gravity");
@@ -280,8 +282,9 @@ Plan run_plan(py::handle mesh, const PlanKwargs& k) {
   std::shared_ptr<const LoadedMesh> loaded;
   if (py::isinstance<Mesh>(mesh)) {
     if (!k.units.is_none() || !k.scale.is_none() || !k.max_triangles.is_none())
-      throw InputError("units, scale, max_triangles: the mesh is already loaded; give them to "
-                       "grasp.load_mesh");
+      throw InputError(
+          "units, scale, max_triangles: the mesh is already loaded; give them to "
+          "grasp.load_mesh");
     loaded = mesh.cast<const Mesh&>().loaded;
   } else if (py::isinstance<py::str>(mesh) || py::hasattr(mesh, "__fspath__")) {
     req.mesh_path = path_arg(mesh, "mesh");
@@ -306,7 +309,9 @@ void bind_contacts(py::module_& m) {
       .def("__len__", n)
       .def_property_readonly(
           "position",
-          [n](const Contacts& c) { return rows3(n(c), [&](int i) { return c.grasp.g().fingers[i].p_OC; }); },
+          [n](const Contacts& c) {
+            return rows3(n(c), [&](int i) { return c.grasp.g().fingers[i].p_OC; });
+          },
           "(n, 3) contact points [m].")
       .def_property_readonly(
           "normal",
@@ -322,20 +327,28 @@ void bind_contacts(py::module_& m) {
           "(n, 3) unit finger axes, away from the object.")
       .def_property_readonly(
           "force",
-          [n](const Contacts& c) { return rows3(n(c), [&](int i) { return c.grasp.g().force_to_apply(i); }); },
+          [n](const Contacts& c) {
+            return rows3(n(c), [&](int i) { return c.grasp.g().force_to_apply(i); });
+          },
           "(n, 3) force each finger applies ON the object [N] (the refined optimum when "
           "forces_from is 'optimal').")
       .def_property_readonly(
           "normal_force",
-          [n](const Contacts& c) { return values(n(c), [&](int i) { return normal_force(c.grasp.g(), i); }); },
+          [n](const Contacts& c) {
+            return values(n(c), [&](int i) { return normal_force(c.grasp.g(), i); });
+          },
           "(n,) force along each inward normal [N].")
       .def_property_readonly(
           "torsion",
-          [n](const Contacts& c) { return values(n(c), [&](int i) { return c.grasp.g().torsion_to_apply(i); }); },
+          [n](const Contacts& c) {
+            return values(n(c), [&](int i) { return c.grasp.g().torsion_to_apply(i); });
+          },
           "(n,) torque about each outward normal [N m] (soft fingers; else 0).")
       .def_property_readonly(
           "tan_phi",
-          [n](const Contacts& c) { return values(n(c), [&](int i) { return tan_phi(c.grasp.g(), i); }); },
+          [n](const Contacts& c) {
+            return values(n(c), [&](int i) { return tan_phi(c.grasp.g(), i); });
+          },
           "(n,) tangential over normal force.")
       .def_property_readonly(
           "paper_force",
@@ -353,35 +366,44 @@ void bind_grasp(py::module_& m) {
       .def_property_readonly("holds", [](const Grasp& g) { return g.g().assessment.holds; })
       .def_property_readonly("force_closure",
                              [](const Grasp& g) { return g.g().assessment.force_closure; })
-      .def_property_readonly("epsilon", [](const Grasp& g) { return g.g().assessment.epsilon; },
-                             "Ferrari-Canny L1 epsilon [N/N].")
-      .def_property_readonly("max_normal_force",
-                             [](const Grasp& g) { return g.g().assessment.max_normal_force; },
-                             "The least largest normal force that applies the load [N].")
-      .def_property_readonly("capacity", [](const Grasp& g) { return g.g().assessment.capacity; },
-                             "Multiples of the load the grasp carries within max_finger_force.")
-      .def_property_readonly("posture", [](const Grasp& g) { return g.g().posture; },
-                             "The paper's posture heuristic, in [0, 1].")
+      .def_property_readonly(
+          "epsilon", [](const Grasp& g) { return g.g().assessment.epsilon; },
+          "Ferrari-Canny L1 epsilon [N/N].")
+      .def_property_readonly(
+          "max_normal_force", [](const Grasp& g) { return g.g().assessment.max_normal_force; },
+          "The least largest normal force that applies the load [N].")
+      .def_property_readonly(
+          "capacity", [](const Grasp& g) { return g.g().assessment.capacity; },
+          "Multiples of the load the grasp carries within max_finger_force.")
+      .def_property_readonly(
+          "posture", [](const Grasp& g) { return g.g().posture; },
+          "The paper's posture heuristic, in [0, 1].")
       .def_property_readonly("suboptimality", [](const Grasp& g) { return g.g().suboptimality; })
-      .def_property_readonly("strategy", [](const Grasp& g) { return std::string(to_string(g.g().strategy)); })
-      .def_property_readonly("forces_from", [](const Grasp& g) {
-        return std::string(g.g().applies_optimal() ? "optimal" : "paper");
-      })
+      .def_property_readonly("strategy",
+                             [](const Grasp& g) { return std::string(to_string(g.g().strategy)); })
+      .def_property_readonly(
+          "forces_from",
+          [](const Grasp& g) { return std::string(g.g().applies_optimal() ? "optimal" : "paper"); })
       .def_property_readonly("n", [](const Grasp& g) { return g.g().n; })
       .def_property_readonly("contacts", [](const Grasp& g) { return Contacts{g}; })
-      .def_property_readonly("pose", [pose](const Grasp& g) { return pose(g.g().pose); },
-                             "4x4 hand frame H in O (origin at the contact centroid).")
-      .def_property_readonly("tcp", [pose](const Grasp& g) { return pose(g.g().frames.tcp); },
-                             "4x4 TCP frame in O: z along the approach, into the object.")
-      .def_property_readonly("flange", [pose](const Grasp& g) { return pose(g.g().frames.flange); },
-                             "4x4 flange frame in O: the TCP moved tcp_to_flange back.")
-      .def_property_readonly("approach", [](const Grasp& g) { return vec3(g.g().frames.approach_O); })
+      .def_property_readonly(
+          "pose", [pose](const Grasp& g) { return pose(g.g().pose); },
+          "4x4 hand frame H in O (origin at the contact centroid).")
+      .def_property_readonly(
+          "tcp", [pose](const Grasp& g) { return pose(g.g().frames.tcp); },
+          "4x4 TCP frame in O: z along the approach, into the object.")
+      .def_property_readonly(
+          "flange", [pose](const Grasp& g) { return pose(g.g().frames.flange); },
+          "4x4 flange frame in O: the TCP moved tcp_to_flange back.")
+      .def_property_readonly("approach",
+                             [](const Grasp& g) { return vec3(g.g().frames.approach_O); })
       .def_property_readonly("pregrasp_tcp",
                              [](const Grasp& g) { return vec3(g.g().frames.pregrasp_tcp_O); })
       .def_property_readonly("retreat_direction",
                              [](const Grasp& g) { return vec3(g.g().frames.retreat_direction_O); })
-      .def_property_readonly("opening", [](const Grasp& g) { return g.g().frames.opening; },
-                             "Two fingers: the jaw opening at the grasp [m]; else NaN.")
+      .def_property_readonly(
+          "opening", [](const Grasp& g) { return g.g().frames.opening; },
+          "Two fingers: the jaw opening at the grasp [m]; else NaN.")
       .def(
           "to_dict",
           [](const Grasp& g) -> py::object {
@@ -390,8 +412,8 @@ void bind_grasp(py::module_& m) {
           },
           "This grasp's entry of the plan's JSON.")
       .def("__repr__", [](const Grasp& g) {
-        return "<grasp.Grasp rank " + std::to_string(g.index + 1) + ", " +
-               std::to_string(g.g().n) + " fingers, score " + std::to_string(g.g().score) +
+        return "<grasp.Grasp rank " + std::to_string(g.index + 1) + ", " + std::to_string(g.g().n) +
+               " fingers, score " + std::to_string(g.g().score) +
                (g.g().assessment.holds ? ", holds>" : ", does not hold>");
       });
 }
@@ -407,8 +429,9 @@ void bind_plan_class(py::module_& m) {
             return out;
           },
           "The grasps, best first.")
-      .def_property_readonly("holds", [](const Plan& p) { return p.data->plan.holds(); },
-                             "Whether any grasp holds (grasp plan exits 1 when not).")
+      .def_property_readonly(
+          "holds", [](const Plan& p) { return p.data->plan.holds(); },
+          "Whether any grasp holds (grasp plan exits 1 when not).")
       .def_property_readonly(
           "why_none",
           [](const Plan& p) -> py::object {
@@ -422,13 +445,15 @@ void bind_plan_class(py::module_& m) {
       .def_property_readonly("hand", [](const Plan& p) { return section(p, "hand"); })
       .def_property_readonly("settings", [](const Plan& p) { return section(p, "settings"); })
       .def_property_readonly("stats", [](const Plan& p) { return section(p, "stats"); })
-      .def("to_json", [](const Plan& p) { return p.data->json; },
-           "The JSON document `grasp plan` prints (schema/plan.schema.json).")
-      .def("to_dict", [](const Plan& p) { return json_loads(p.data->json); }, "to_json() parsed.")
+      .def(
+          "to_json", [](const Plan& p) { return p.data->json; },
+          "The JSON document `grasp plan` prints (schema/plan.schema.json).")
+      .def(
+          "to_dict", [](const Plan& p) { return json_loads(p.data->json); }, "to_json() parsed.")
       .def("__len__", [](const Plan& p) { return p.data->plan.result.grasps.size(); })
       .def("__repr__", [](const Plan& p) {
-        return "<grasp.Plan '" + p.data->plan.mesh.file + "': " +
-               std::to_string(p.data->plan.result.grasps.size()) + " grasps" +
+        return "<grasp.Plan '" + p.data->plan.mesh.file +
+               "': " + std::to_string(p.data->plan.result.grasps.size()) + " grasps" +
                (p.data->plan.holds() ? "" : ", none holds") + ">";
       });
 }
@@ -448,10 +473,10 @@ void bind_plan(py::module_& m) {
          py::object safety, py::object strategies, py::object weights, py::object rank_weights,
          py::object refine, py::object threads, py::object method, py::object interaction,
          py::object max_triangles) {
-        const PlanKwargs k{fingers, hand,    load,       units,   scale,      mass,
+        const PlanKwargs k{fingers, hand,       load,    units,        scale,         mass,
                            com,     strategies, weights, rank_weights, max_triangles, mu,
-                           density, safety,  seed,       top,     candidates, refine,
-                           threads, gravity, method,     interaction};
+                           density, safety,     seed,    top,          candidates,    refine,
+                           threads, gravity,    method,  interaction};
         return run_plan(mesh, k);
       },
       py::arg("mesh"), py::kw_only(), py::arg("fingers") = py::none(), py::arg("mu") = 0.5,

@@ -91,8 +91,8 @@ std::vector<Contact> contacts_arg(py::handle positions, py::handle normals, py::
   if (has_normals) {
     N = array_arg(normals, 2, 3, "normals", "(n, 3)");
     if (N.shape(0) != n)
-      throw InputError("normals: must have one row per position (" + std::to_string(n) +
-                       "), got " + std::to_string(N.shape(0)));
+      throw InputError("normals: must have one row per position (" + std::to_string(n) + "), got " +
+                       std::to_string(N.shape(0)));
   }
   const MuArg m = mu_arg(mu, 1, n, false);
   std::vector<Contact> cs(static_cast<std::size_t>(n));
@@ -265,9 +265,9 @@ BatchIn batch_inputs(py::handle positions, py::handle normals, py::handle mu, py
   }
   in.mu = mu_arg(mu, keep[0].shape(0), in.n, true);
   keep[2] = DoubleArray::ensure(load);
-  if (!keep[2] || !((keep[2].ndim() == 1 && keep[2].shape(0) == 6) ||
-                    (keep[2].ndim() == 2 && keep[2].shape(0) == keep[0].shape(0) &&
-                     keep[2].shape(1) == 6)))
+  if (!keep[2] ||
+      !((keep[2].ndim() == 1 && keep[2].shape(0) == 6) ||
+        (keep[2].ndim() == 2 && keep[2].shape(0) == keep[0].shape(0) && keep[2].shape(1) == 6)))
     throw InputError(
         "load: must have shape (6,) or (B, 6): [fx, fy, fz, mx, my, mz], the force [N] and "
         "its moment about the origin [N m]");
@@ -290,8 +290,8 @@ py::dict solve_many(py::handle positions, py::handle normals, py::handle mu, py:
   py::array_t<double> tan({nb, n}), fn({nb, n});
   py::array_t<bool> feasible(B), slips({nb, n});
   py::array_t<std::uint8_t> reason(B);
-  const BatchOut out{F.mutable_data(),   tan.mutable_data(),   tanp.mutable_data(),
-                     fn.mutable_data(),  inter.mutable_data(), scale.mutable_data(),
+  const BatchOut out{F.mutable_data(),        tan.mutable_data(),   tanp.mutable_data(),
+                     fn.mutable_data(),       inter.mutable_data(), scale.mutable_data(),
                      feasible.mutable_data(), slips.mutable_data(), reason.mutable_data()};
   const std::size_t chunks = (in.B + kChunk - 1) / kChunk;
   std::vector<std::string> errors(chunks);
@@ -320,12 +320,11 @@ py::dict solve_many(py::handle positions, py::handle normals, py::handle mu, py:
   return d;
 }
 
-}  // namespace
-
-void bind_solve(py::module_& m) {
+void bind_solution(py::module_& m) {
   py::class_<Solution>(m, "Solution", "One grasp's forces, from grasp.solve.")
-      .def_property_readonly("feasible", [](const Solution& s) { return s.d.feasible; },
-                             "Whether the contacts can apply the load.")
+      .def_property_readonly(
+          "feasible", [](const Solution& s) { return s.d.feasible; },
+          "Whether the contacts can apply the load.")
       .def_property_readonly(
           "reason",
           [](const Solution& s) -> py::object {
@@ -335,7 +334,8 @@ void bind_solve(py::module_& m) {
           "Why not, as a sentence; None when feasible.")
       .def_property_readonly("n", &Solution::n, "Number of contacts.")
       .def_property_readonly(
-          "forces", [](const Solution& s) { return rows3(s.n(), [&](int i) { return s.c(i).force_O; }); },
+          "forces",
+          [](const Solution& s) { return rows3(s.n(), [&](int i) { return s.c(i).force_O; }); },
           "(n, 3) force of each finger ON the object, frame O [N].")
       .def_property_readonly(
           "equilibrating_forces",
@@ -363,7 +363,9 @@ void bind_solve(py::module_& m) {
           "(n,) force along each inward normal [N]; NaN without normals.")
       .def_property_readonly(
           "tan_phi",
-          [](const Solution& s) { return values(s.n(), [&](int i) { return s.c(i).tan_phi_actual; }); },
+          [](const Solution& s) {
+            return values(s.n(), [&](int i) { return s.c(i).tan_phi_actual; });
+          },
           "(n,) tangential over normal force against the normals; NaN without normals or where "
           "a finger would pull.")
       .def_property_readonly(
@@ -380,13 +382,14 @@ void bind_solve(py::module_& m) {
             return a;
           },
           "(n,) whether each finger slips (tan_phi > mu) or pulls.")
-      .def_property_readonly("centroid", [](const Solution& s) { return vec3(s.d.centroid_O); },
-                             "(3,) the contact centroid [m].")
-      .def_property_readonly("scale", [](const Solution& s) { return s.d.scale; },
-                             "The interaction scale s [N/m].")
-      .def_property_readonly("residual_relative",
-                             [](const Solution& s) { return s.d.residual_relative; },
-                             "Relative equilibrium residual (infeasible above 1e-9).")
+      .def_property_readonly(
+          "centroid", [](const Solution& s) { return vec3(s.d.centroid_O); },
+          "(3,) the contact centroid [m].")
+      .def_property_readonly(
+          "scale", [](const Solution& s) { return s.d.scale; }, "The interaction scale s [N/m].")
+      .def_property_readonly(
+          "residual_relative", [](const Solution& s) { return s.d.residual_relative; },
+          "Relative equilibrium residual (infeasible above 1e-9).")
       .def_property_readonly(
           "max_normal_force",
           [](const Solution& s) { return s.d.feasible ? s.d.max_normal_force_actual() : kNaN; },
@@ -401,6 +404,12 @@ void bind_solve(py::module_& m) {
                (s.d.feasible ? " feasible>" : " infeasible>");
       });
 
+}
+
+}  // namespace
+
+void bind_solve(py::module_& m) {
+  bind_solution(m);
   m.def("solve", &solve_one, py::arg("positions"), py::arg("normals") = py::none(),
         py::arg("mu") = 0.5, py::kw_only(), py::arg("load"), py::arg("method") = "I",
         py::arg("interaction") = "paper", py::arg("feasibility_tolerance") = 1e-9,

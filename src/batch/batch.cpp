@@ -13,9 +13,9 @@
 
 #include "batch/batch_json.hpp"
 #include "batch/workers.hpp"
-#include "grasp/io/atomic_file.hpp"
 #include "grasp/common/errors.hpp"
 #include "grasp/common/parallel.hpp"
+#include "grasp/io/atomic_file.hpp"
 
 namespace grasp {
 namespace {
@@ -61,8 +61,8 @@ class Tally {
  public:
   explicit Tally(int objects) { summary_.objects = objects; }
   void add(const BatchRecord& r) {
-    if (r.ok) {
-      ++summary_.ok;
+    if (r.status != "error") {
+      ++(r.ok ? summary_.ok : summary_.no_grasp);
       summary_.grasps += r.grasps;
     } else {
       ++summary_.failed;
@@ -75,7 +75,7 @@ class Tally {
   }
   const BatchSummary& summary() const { return summary_; }
   BatchSummary finish(double seconds) {
-    summary_.interrupted = summary_.ok + summary_.failed < summary_.objects;
+    summary_.interrupted = summary_.ok + summary_.no_grasp + summary_.failed < summary_.objects;
     summary_.failures_by_cause.assign(causes_.begin(), causes_.end());
     summary_.seconds = seconds;
     return summary_;
@@ -90,15 +90,36 @@ class Tally {
 // and returns those meshes; the output's torn last line is cut. With retry_errors
 // the error records of listed meshes are removed from the file (atomically), and
 // those meshes are not done.
+// One set of settings per output: the first planned record of a listed mesh must
+// have been made with the request's (unless resume_any_settings).
+void check_settings(const std::vector<BatchRecord>& records,
+                    const std::unordered_set<std::string>& listed, const BatchOptions& options,
+                    const std::string& output) {
+  if (options.resume_any_settings) return;
+  for (const BatchRecord& r : records) {
+    if (r.status == "error" || !listed.count(r.mesh)) continue;
+    const std::vector<std::string> diff = batch_json::settings_differences(r, options.plan);
+    if (diff.empty()) return;
+    std::string list;
+    for (const std::string& d : diff) list += "\n  " + d;
+    throw InputError(output + ": --resume: its records were planned with other settings (" +
+                     r.mesh + "):" + list +
+                     "\nrerun with the same options, write a new -o, or give "
+                     "--resume-any-settings to mix them");
+  }
+}
+
 std::unordered_set<std::string> resume(const std::vector<std::string>& meshes,
                                        const std::string& output, bool retry_errors,
-                                       Tally* tally) {
+                                       const BatchOptions& options, Tally* tally) {
   const std::unordered_set<std::string> listed(meshes.begin(), meshes.end());
   std::unordered_set<std::string> done;
   std::string kept;
   bool dropped = false;
-  for (const BatchRecord& r : read_complete_records(output, true)) {
-    if (retry_errors && !r.ok && listed.count(r.mesh)) {
+  const std::vector<BatchRecord> records = read_complete_records(output, true);
+  check_settings(records, listed, options, output);
+  for (const BatchRecord& r : records) {
+    if (retry_errors && r.status == "error" && listed.count(r.mesh)) {
       dropped = true;
       continue;
     }
@@ -112,14 +133,16 @@ std::unordered_set<std::string> resume(const std::vector<std::string>& meshes,
 }  // namespace
 
 bool operator==(const BatchSummary& a, const BatchSummary& b) {
-  return a.objects == b.objects && a.resumed == b.resumed && a.ok == b.ok && a.failed == b.failed &&
-         a.grasps == b.grasps && a.interrupted == b.interrupted && a.seconds == b.seconds &&
+  return a.objects == b.objects && a.resumed == b.resumed && a.ok == b.ok &&
+         a.no_grasp == b.no_grasp && a.failed == b.failed && a.grasps == b.grasps &&
+         a.interrupted == b.interrupted && a.seconds == b.seconds &&
          a.failures_by_cause == b.failures_by_cause;
 }
 
 std::ostream& operator<<(std::ostream& os, const BatchSummary& s) {
   os << "BatchSummary{" << s.objects << " objects (" << s.resumed << " resumed), " << s.ok
-     << " ok, " << s.failed << " failed, " << s.grasps << " grasps, " << s.seconds << " s";
+     << " ok, " << s.no_grasp << " no grasp, " << s.failed << " failed, " << s.grasps << " grasps, "
+     << s.seconds << " s";
   if (s.interrupted) os << ", interrupted";
   for (const auto& [cause, n] : s.failures_by_cause) os << ", " << n << " x " << cause;
   return os << "}";
@@ -130,7 +153,7 @@ BatchSummary run_batch(const std::vector<std::string>& meshes, const BatchOption
   const auto t0 = Clock::now();
   Tally tally(static_cast<int>(meshes.size()));
   std::unordered_set<std::string> done;
-  if (options.resume) done = resume(meshes, options.output, options.retry_errors, &tally);
+  if (options.resume) done = resume(meshes, options.output, options.retry_errors, options, &tally);
   RecordFile file(options.output, options.resume);
 
   std::vector<std::string> todo;

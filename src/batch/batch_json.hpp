@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "grasp/batch/batch.hpp"
 #include "grasp/batch/record.hpp"
@@ -22,6 +23,13 @@ BatchRecord error_record(const std::string& mesh, const std::string& error,
 /// The record of a plan that ran out of memory (std::bad_alloc: under --max-memory,
 /// the worker's address-space limit): kind "out_of_memory".
 BatchRecord out_of_memory_record(const std::string& mesh, double elapsed_s);
+
+/// How the settings that shape a planned record (its "settings", "hand", the mesh
+/// units and scale, and the load's source, mass and gravity) differ from those
+/// `request` would give, one "FIELD: RECORD -> REQUEST" a difference; none for an
+/// error record, which carries no settings.
+std::vector<std::string> settings_differences(const BatchRecord& record,
+                                              const PlanRequest& request);
 
 /// The record on one line of a JSON Lines file; nullopt when the line is not JSON,
 /// not an object, or lacks a string "mesh" or "status".

@@ -54,7 +54,9 @@ std::vector<std::string> collect_meshes(const std::vector<std::string>& inputs) 
     std::error_code ec;
     if (fs::is_directory(in, ec))
       add_folder(in, &out);
-    else if (fs::exists(in, ec))
+    else if (fs::exists(in, ec) || !fs::path(in).extension().empty())
+      // A missing file is kept: its record says why it could not be read, and the
+      // rest of the dataset is planned.
       out.insert(fs::path(in).lexically_normal().string());
     else
       throw std::invalid_argument(in + ": no such file or folder");
@@ -67,7 +69,11 @@ std::vector<std::string> read_list_file(const std::string& path) {
   std::vector<std::string> out;
   std::string line;
   while (std::getline(in, line)) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    const auto blank = [](unsigned char c) { return std::isspace(c) != 0; };
+    while (!line.empty() && blank(line.back())) line.pop_back();
+    std::size_t start = 0;
+    while (start < line.size() && blank(line[start])) ++start;
+    line.erase(0, start);
     if (line.empty() || line[0] == '#') continue;
     out.push_back(line);
   }

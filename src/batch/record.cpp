@@ -32,9 +32,10 @@ std::string quote_csv(const std::string& s) {
 }
 
 void write_csv_row(std::ostream& os, const BatchRecord& r) {
-  os << quote_csv(r.mesh) << "," << (r.ok ? "ok" : "error") << "," << quote_csv(r.ok ? "" : r.error)
-     << "," << r.elapsed_s << ",";
-  if (!r.ok) {
+  const bool error = r.status == "error";
+  os << quote_csv(r.mesh) << "," << r.status << "," << quote_csv(error ? r.error : "") << ","
+     << r.elapsed_s << ",";
+  if (error) {
     os << ",,,,\n";
     return;
   }
@@ -51,16 +52,17 @@ void write_csv_row(std::ostream& os, const BatchRecord& r) {
 }  // namespace
 
 bool operator==(const BatchRecord& a, const BatchRecord& b) {
-  return a.mesh == b.mesh && a.ok == b.ok && a.error == b.error && a.error_cause == b.error_cause &&
-         a.error_kind == b.error_kind && a.elapsed_s == b.elapsed_s && a.triangles == b.triangles &&
-         a.grasps == b.grasps && a.holding == b.holding && a.best_score == b.best_score &&
+  return a.mesh == b.mesh && a.status == b.status && a.ok == b.ok && a.error == b.error &&
+         a.error_cause == b.error_cause && a.error_kind == b.error_kind &&
+         a.elapsed_s == b.elapsed_s && a.triangles == b.triangles && a.grasps == b.grasps &&
+         a.holding == b.holding && a.best_score == b.best_score &&
          a.best_strategy == b.best_strategy && a.line == b.line;
 }
 
 std::ostream& operator<<(std::ostream& os, const BatchRecord& r) {
   os << "BatchRecord{" << r.mesh << ": ";
-  if (r.ok) {
-    os << "ok, " << r.triangles << " triangles, " << r.grasps << " grasps, " << r.holding
+  if (r.status != "error") {
+    os << r.status << ", " << r.triangles << " triangles, " << r.grasps << " grasps, " << r.holding
        << " holding";
     if (r.best_score) os << ", best " << *r.best_score << " (" << r.best_strategy << ")";
   } else {

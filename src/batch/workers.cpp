@@ -276,8 +276,11 @@ class Pool {
     const double elapsed = seconds_since(w->started);
     w->task.reset();
     if (!rec)  // a bug, not the mesh's fault: say so rather than lose the object
-      rec = batch_json::error_record(mesh, mesh + ": internal error: its worker's record is "
-                                     "not a record", "internal", "internal", elapsed);
+      rec = batch_json::error_record(mesh,
+                                     mesh +
+                                         ": internal error: its worker's record is "
+                                         "not a record",
+                                     "internal", "internal", elapsed);
     sink_(*rec);
   }
 
@@ -310,8 +313,10 @@ class Pool {
       const int sig = WTERMSIG(status);
       msg += "crashed with " + signal_name(sig) + " (" + strsignal(sig) + ")";
       cause += " (" + signal_name(sig) + ")";
-      rec = batch_json::error_record(mesh, msg + "; the file may trip a bug in a mesh library, "
-                                     "try another export of it; the rest of the batch went on",
+      rec = batch_json::error_record(mesh,
+                                     msg +
+                                         "; the file may trip a bug in a mesh library, "
+                                         "try another export of it; the rest of the batch went on",
                                      cause, "crashed", elapsed, sig);
     } else {
       msg += "exited with status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +

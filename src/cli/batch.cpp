@@ -35,6 +35,7 @@ struct BatchArgs {
   double timeout_s{BatchOptions{}.timeout_s};
   std::size_t max_memory_mb{BatchOptions{}.max_memory_mb};
   bool retry_errors{false};
+  bool resume_any_settings{false};
   bool resume{false};
   bool overwrite{false};
   bool quiet{false};
@@ -101,8 +102,9 @@ void refuse_existing_output(const BatchArgs& b) {
     throw std::invalid_argument(
         "--resume keeps the output's records and --overwrite starts it again: give one of them");
   if (b.retry_errors && !b.resume)
-    throw std::invalid_argument("--retry-errors: give it with --resume (it plans again the "
-                                "objects whose records in the output are errors)");
+    throw std::invalid_argument(
+        "--retry-errors: give it with --resume (it plans again the "
+        "objects whose records in the output are errors)");
   std::error_code ec;
   if (!b.resume && !b.overwrite && std::filesystem::exists(b.output, ec))
     throw std::invalid_argument(
@@ -113,14 +115,18 @@ void print_summary(const BatchSummary& s, const Shard& shard, bool quiet) {
   if (quiet) {  // the failures only: every record keeps its warnings and errors
     for (const auto& [cause, n] : s.failures_by_cause)
       std::cerr << "grasp batch: failed: " << n << " x " << cause << "\n";
+    if (s.no_grasp > 0) std::cerr << "grasp batch: no grasp holds: " << s.no_grasp << " objects\n";
     return;
   }
   std::cerr << "grasp batch: " << s.objects << " objects (" << s.resumed << " resumed), " << s.ok
-            << " ok, " << s.failed << " failed, " << s.grasps << " grasps, " << s.seconds << " s";
+            << " ok, " << s.no_grasp << " no grasp, " << s.failed << " failed, " << s.grasps
+            << " grasps, " << s.seconds << " s";
   if (shard.count > 1) std::cerr << ", shard " << shard.index << "/" << shard.count;
   std::cerr << (s.interrupted ? ", INTERRUPTED (rerun with --resume)" : "") << "\n";
   for (const auto& [cause, n] : s.failures_by_cause)
     std::cerr << "  failed: " << n << " x " << cause << "\n";
+  if (s.no_grasp > 0)
+    std::cerr << "  no grasp holds: " << s.no_grasp << " objects (status no_grasp)\n";
 }
 
 void write_reports(const BatchArgs& b, const BatchSummary& s) {
@@ -139,6 +145,7 @@ int run_batch_command(const BatchArgs& b) {
   options.output = b.output;
   options.resume = b.resume;
   options.retry_errors = b.retry_errors;
+  options.resume_any_settings = b.resume_any_settings;
   options.isolation = b.isolation;
   options.timeout_s = b.timeout_s;
   options.max_memory_mb = b.max_memory_mb;
@@ -153,7 +160,7 @@ int run_batch_command(const BatchArgs& b) {
   print_summary(s, shard, b.quiet);
   write_reports(b, s);
   if (s.interrupted) return 128 + (g_signal ? g_signal.load() : SIGINT);
-  return s.failed == 0 ? kExitOk : kExitNoAnswer;
+  return s.failed == 0 && s.no_grasp == 0 ? kExitOk : kExitNoAnswer;
 }
 
 void add_batch_options(CLI::App* cmd, BatchArgs* b) {
@@ -171,6 +178,8 @@ void add_batch_options(CLI::App* cmd, BatchArgs* b) {
                 "No progress and no summary on stderr, only the failures (the records keep "
                 "every warning)");
   cmd->add_option("--csv", b->csv, "Write one CSV row per object here");
+  cmd->add_flag("--resume-any-settings", b->resume_any_settings,
+                "With --resume: take an output planned with other settings (refused by default)");
   cmd->add_flag("--retry-errors", b->retry_errors,
                 "With --resume: plan again the objects whose records are errors (by default "
                 "an error record is final, like an ok one)");
@@ -179,9 +188,17 @@ void add_batch_options(CLI::App* cmd, BatchArgs* b) {
                    "process: each object in a worker process, so that a crash, hang or memory "
                    "overrun is that object's error record; none: threads in one process")
       ->default_str("process");
-  cmd->add_option("--timeout", b->timeout_s,
-                  "Seconds one object may take before its worker is killed (0: no limit)")
-      ->check(CLI::Range(0.0, 1e7))
+  cmd->add_option_function<double>(
+         "--timeout",
+         [b](double v) {
+           if (!(v >= 0 && v <= 1e7))  // NaN too
+             throw std::invalid_argument(
+                 "--timeout: must be a number of seconds in [0, 1e7] "
+                 "(0: no limit), got " +
+                 std::to_string(v));
+           b->timeout_s = v;
+         },
+         "Seconds one object may take before its worker is killed (0: no limit)")
       ->default_str("120");
   add_count_option(cmd, "--max-memory", &b->max_memory_mb, 0, std::uint64_t{1} << 30,
                    "MiB of address space a worker may add to its start (RLIMIT_AS; 0: no limit)")

@@ -47,16 +47,13 @@ void add_mesh_options(CLI::App* cmd, PlanArgs* a) {
       ->check(CLI::IsMember({"m", "cm", "mm", "in"}))
       ->default_str("m");
   cmd->add_option_function<double>(
-      "--scale",
-      [&r](double v) { r.scale = v; },
-      "Metres per mesh unit (overrides --units)");
+      "--scale", [&r](double v) { r.scale = v; }, "Metres per mesh unit (overrides --units)");
   static_assert(std::is_same_v<std::size_t, std::uint64_t>, "size_t is the 64-bit count");
-  add_count_option(cmd, "--max-triangles", &r.max_triangles, 1,
-                   1'000'000'000'000, "Refuse meshes with more triangles")
+  add_count_option(cmd, "--max-triangles", &r.max_triangles, 1, 1'000'000'000'000,
+                   "Refuse meshes with more triangles")
       ->default_str("5000000");
   cmd->add_option_function<double>(
-      "--mass", [&r](double v) { r.mass = v; },
-      "Object mass [kg] (default: density x volume)");
+      "--mass", [&r](double v) { r.mass = v; }, "Object mass [kg] (default: density x volume)");
   cmd->add_option("--density", r.density, "Density [kg/m^3] when --mass is not given")
       ->default_str("1000");
   add_triple_option(
@@ -80,8 +77,7 @@ void add_sampling_options(CLI::App* cmd, PlanArgs* a) {
   cmd->add_option("--candidates", p.sampler.candidates, "Candidate contact sets to make")
       ->check(CLI::Range(1, 10'000'000))
       ->default_str("1000");
-  add_count_option(cmd, "--seed", &p.sampler.seed, 0, UINT64_MAX, "Random seed")
-      ->default_str("0");
+  add_count_option(cmd, "--seed", &p.sampler.seed, 0, UINT64_MAX, "Random seed")->default_str("0");
   cmd->add_option("--mu", p.sampler.mu, "Friction coefficient at every fingertip, (0, 10]")
       ->default_str("0.5");
   cmd->add_option("--safety", p.safety_factor,

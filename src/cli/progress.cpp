@@ -21,7 +21,7 @@ struct Rates {
 
 Rates rates(const BatchSummary& s, double seconds) {
   Rates r;
-  r.done = s.ok + s.failed;
+  r.done = s.ok + s.no_grasp + s.failed;
   const int fresh = r.done - s.resumed;
   r.per_s = seconds > 0 ? fresh / seconds : 0.0;
   r.eta_s = r.per_s > 0 ? (s.objects - r.done) / r.per_s : 0.0;
@@ -32,19 +32,15 @@ void print_bar(const BatchSummary& s, const Rates& r) {
   const int filled = s.objects ? kBarWidth * r.done / s.objects : kBarWidth;
   std::fprintf(stderr, "\r[%s%s] %d/%d objects  %.2f/s  ETA %.0f s  %d failed ",
                std::string(filled, '#').c_str(), std::string(kBarWidth - filled, '.').c_str(),
-               r.done, s.objects, r.per_s, r.eta_s, s.failed);
+               r.done, s.objects, r.per_s, r.eta_s, s.failed + s.no_grasp);
   std::fflush(stderr);
 }
 
 void print_json_line(const BatchRecord& record, const BatchSummary& s, const Rates& r) {
-  const nlohmann::ordered_json j{{"done", r.done},
-                                 {"objects", s.objects},
-                                 {"mesh", record.mesh},
-                                 {"ok", record.ok},
-                                 {"elapsed_s", record.elapsed_s},
-                                 {"failed", s.failed},
-                                 {"rate_per_s", r.per_s},
-                                 {"eta_s", r.eta_s}};
+  const nlohmann::ordered_json j{
+      {"done", r.done},     {"objects", s.objects},    {"mesh", record.mesh},
+      {"ok", record.ok},    {"status", record.status}, {"elapsed_s", record.elapsed_s},
+      {"failed", s.failed}, {"rate_per_s", r.per_s},   {"eta_s", r.eta_s}};
   std::cerr << j.dump() << std::endl;
 }
 

@@ -195,6 +195,8 @@ ordered_json grasp_json(const PlannedGrasp& g, int rank, const MeshPlan& plan) {
 
 }  // namespace
 
+ordered_json plan_settings_json(const PlanOptions& options) { return settings_json(options); }
+
 ordered_json plan_json(const MeshPlan& plan) {
   ordered_json out;
   out["mesh"] = mesh_json(plan.mesh);

@@ -190,7 +190,7 @@ std::vector<ViewerItem> viewer_items_from_batch(const std::string& jsonl, const 
       not_a_plan(where, "not a batch record (no \"mesh\" and \"status\")");
     ViewerItem item;
     item.name = record["mesh"].get<std::string>();
-    if (record["status"] != "ok") {
+    if (record["status"] != "ok" && record["status"] != "no_grasp") {  // no plan to show
       item.error = record.value("error", std::string("failed"));
       items.push_back(std::move(item));
       continue;

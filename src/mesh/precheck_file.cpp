@@ -21,7 +21,8 @@ void check_kind(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec && ec != std::errc::no_such_file_or_directory)
-    refuse_file(path, "cannot access the file: " + ec.message() + "; check the path and permissions");
+    refuse_file(path,
+                "cannot access the file: " + ec.message() + "; check the path and permissions");
   if (!fs::exists(st)) {
     std::string where;
     if (fs::path(path).is_relative()) {
@@ -34,7 +35,7 @@ void check_kind(const std::string& path) {
   if (fs::is_directory(st))
     refuse_file(path,
                 "is a directory, not a mesh file; give the path of a file in it (e.g. an "
-           ".obj or .stl)");
+                ".obj or .stl)");
   if (!fs::is_regular_file(st))
     refuse_file(path, "is not a regular file (a device, socket or pipe); give a mesh file");
 }
@@ -48,8 +49,8 @@ std::uintmax_t check_file(const std::string& path) {
     if (!in) {
       const int err = errno;
       refuse_file(path, std::string("cannot open the file: ") +
-                       (err != 0 ? std::strerror(err) : "unknown error") +
-                       "; check its permissions");
+                            (err != 0 ? std::strerror(err) : "unknown error") +
+                            "; check its permissions");
     }
   }
   std::error_code ec;

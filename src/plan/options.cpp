@@ -23,12 +23,13 @@ struct WeightTerms {
 };
 
 const WeightTerms<HeuristicWeights>& terms_of(const HeuristicWeights*) {
-  static const WeightTerms<HeuristicWeights> kTerms{"weights",
-                                                    {{"concurrency", &HeuristicWeights::concurrency},
-                                                     {"axis", &HeuristicWeights::axis},
-                                                     {"friction", &HeuristicWeights::friction},
-                                                     {"force", &HeuristicWeights::force},
-                                                     {"isotropy", &HeuristicWeights::isotropy}}};
+  static const WeightTerms<HeuristicWeights> kTerms{
+      "weights",
+      {{"concurrency", &HeuristicWeights::concurrency},
+       {"axis", &HeuristicWeights::axis},
+       {"friction", &HeuristicWeights::friction},
+       {"force", &HeuristicWeights::force},
+       {"isotropy", &HeuristicWeights::isotropy}}};
   return kTerms;
 }
 
@@ -85,8 +86,7 @@ class RequestCheck {
   // v in (0, hi]: the upper bounds keep the arithmetic far from overflow.
   void positive(double v, double hi, const char* option, const char* what) const {
     if (!(v > 0 && v <= hi))
-      fail(option,
-           "must be a positive number, at most " + number_text(hi) + " (" + what + ")", v);
+      fail(option, "must be a positive number, at most " + number_text(hi) + " (" + what + ")", v);
   }
   void within(double v, double lo, double hi, const char* option, const char* what = "") const {
     if (!(v >= lo && v <= hi))
@@ -100,8 +100,8 @@ class RequestCheck {
     for (int i = 0; i < 3; ++i)
       if (!(std::abs(v[i]) <= hi))
         throw InputError(option_name(option, spelling_) + ": component " + std::to_string(i) +
-                         " must be a number within +-" + number_text(hi) + " (" + what +
-                         "), got " + number_text(v[i]));
+                         " must be a number within +-" + number_text(hi) + " (" + what + "), got " +
+                         number_text(v[i]));
   }
 
  private:
@@ -178,14 +178,12 @@ void check_request(const PlanRequest& r, Spelling spelling) {
         throw InputError(option_name("strategies", spelling) + ": " +
                          to_string(p.sampler.strategies[i]) +
                          " is given twice; give each strategy once");
-  const bool antipodal_only =
-      std::all_of(p.sampler.strategies.begin(), p.sampler.strategies.end(),
-                  [](Strategy s) { return s == Strategy::kAntipodal; });
+  const bool antipodal_only = std::all_of(p.sampler.strategies.begin(), p.sampler.strategies.end(),
+                                          [](Strategy s) { return s == Strategy::kAntipodal; });
   if (antipodal_only && p.sampler.fingers != 2)
     throw InputError(option_name("strategies", spelling) +
                      ": antipodal makes two-finger grasps only, and " +
-                     option_name("fingers", spelling) + " is " +
-                     std::to_string(p.sampler.fingers) +
+                     option_name("fingers", spelling) + " is " + std::to_string(p.sampler.fingers) +
                      "; add random or symmetric, or plan with 2 fingers");
   c.within(p.safety_factor, 1, 100, "safety", "1 = the paper exactly");
   c.within(p.top, 1, 1e6, "top");

@@ -61,9 +61,9 @@ std::optional<std::string> size_warning(const MeshInfo& info) {
   if (!(across < 0.005 || across > 2.0)) return std::nullopt;
   std::ostringstream os;
   os.precision(3);
-  os << info.file << ": the object is "
-     << (across >= 1.0 ? across : across * 1000) << (across >= 1.0 ? " m" : " mm") << " across, "
-     << (across < 0.005 ? "smaller" : "larger") << " than a hand grasps";
+  os << info.file << ": the object is " << (across >= 1.0 ? across : across * 1000)
+     << (across >= 1.0 ? " m" : " mm") << " across, " << (across < 0.005 ? "smaller" : "larger")
+     << " than a hand grasps";
   // The unit that makes the object nearest 10 cm across, of those giving 1 cm to 1 m.
   const double per_unit = info.scale;  // metres per file unit as read
   const char* best = nullptr;
@@ -80,7 +80,10 @@ std::optional<std::string> size_warning(const MeshInfo& info) {
   if (best != nullptr) {
     const std::string u = best;
     os << "; it looks like "
-       << (u == "mm" ? "millimetres" : u == "cm" ? "centimetres" : u == "in" ? "inches" : "metres")
+       << (u == "mm"   ? "millimetres"
+           : u == "cm" ? "centimetres"
+           : u == "in" ? "inches"
+                       : "metres")
        << ": try --units " << u;
     return os.str();
   }

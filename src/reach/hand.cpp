@@ -89,7 +89,8 @@ void validate_hand(const HandModel& h, const std::string& source) {
   if (h.max_fingers < h.min_fingers || h.max_fingers > 5)
     fail(source, "max_fingers",
          "must be in min_fingers..5 (" + std::to_string(h.min_fingers) + "..5), got " +
-             std::to_string(h.max_fingers) + "; raise it or lower min_fingers");
+             std::to_string(h.max_fingers) +
+             (h.max_fingers > 5 ? "; lower it to 5 or less" : "; raise it or lower min_fingers"));
   require_positive(h.finger_radius, source, "finger_radius", "0.008");
   require_positive(h.finger_length, source, "finger_length", "0.08");
   require_positive(h.aperture, source, "aperture", "0.15");

@@ -52,8 +52,7 @@ void check_problem(const Contact* contacts, int n, const Wrench& load,
       check_range(contacts[i].p_OC, kMaxCoordinate, name() + ".position", "m",
                   "place the origin near the object, in metres");
     if (contacts[i].has_normal()) {
-      if (!contacts[i].normal_O.allFinite())
-        check_finite(contacts[i].normal_O, name() + ".normal");
+      if (!contacts[i].normal_O.allFinite()) check_finite(contacts[i].normal_O, name() + ".normal");
       const double len = contacts[i].normal_O.norm();
       if (len < 1e-9)
         fail(name() + ".normal: has zero length; give the outward unit surface normal or omit it");

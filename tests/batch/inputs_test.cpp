@@ -48,12 +48,18 @@ TEST(CollectMeshes, NamesAMissingInput) {
   }
 }
 
-TEST(ReadListFile, SkipsBlankLinesAndCommentsAndCutsTrailingSpace) {
+TEST(ReadListFile, SkipsBlankLinesAndCommentsAndCutsSpaceAroundPaths) {
   ScratchDir dir;
-  const std::string list =
-      dir.write("list.txt", "a.obj\r\n# a comment\n\n   \nb/c.stl   \n d.ply\nlast.off");
+  const std::string list = dir.write(
+      "list.txt", "a.obj\r\n# a comment\n\n   \nb/c.stl   \n d.ply\n\t e f.obj \t\nlast.off");
   EXPECT_EQ(read_list_file(list),
-            (std::vector<std::string>{"a.obj", "b/c.stl", " d.ply", "last.off"}));
+            (std::vector<std::string>{"a.obj", "b/c.stl", "d.ply", "e f.obj", "last.off"}));
+}
+
+TEST(CollectMeshes, KeepsAMissingFileForItsErrorRecord) {
+  ScratchDir dir;
+  const std::string missing = dir.path("gone.obj");
+  EXPECT_EQ(collect_meshes({missing}), (std::vector<std::string>{missing}));
 }
 
 TEST(ReadListFile, RefusesAMissingFile) {

@@ -111,7 +111,8 @@ TEST(SummaryJson, HasTheDocumentedKeysInOrder) {
   BatchSummary s;
   s.objects = 5;
   s.resumed = 1;
-  s.ok = 3;
+  s.ok = 2;
+  s.no_grasp = 1;
   s.failed = 2;
   s.grasps = 30;
   s.seconds = 1.5;
@@ -121,10 +122,11 @@ TEST(SummaryJson, HasTheDocumentedKeysInOrder) {
   EXPECT_EQ(text.back(), '\n');
   const ordered_json j = ordered_json::parse(text);
   EXPECT_EQ(keys(j),
-            (std::vector<std::string>{"objects", "resumed", "ok", "failed", "failed_by_cause",
-                                      "grasps", "interrupted", "seconds"}));
+            (std::vector<std::string>{"objects", "resumed", "ok", "no_grasp", "failed",
+                                      "failed_by_cause", "grasps", "interrupted", "seconds"}));
   EXPECT_EQ(j["failed_by_cause"], (ordered_json{{"cannot open", 1}, {"not closed", 1}}));
   EXPECT_EQ(j["objects"], 5);
+  EXPECT_EQ(j["no_grasp"], 1);
   EXPECT_EQ(j["interrupted"], false);
   EXPECT_EQ(j["seconds"], 1.5);
 }

@@ -146,5 +146,38 @@ mkdir -p own && cp "$root/meshes/box.obj" own/
 "$grasp" batch own -o own/result.stl --resume "${opts[@]}" --progress none 2>err
 [ "$(wc -l <own/result.stl)" = 1 ] && ok || bad "the run read its own output as a mesh: $(cat err)"
 
+# --resume keeps one set of settings: other ones are refused, with the differences.
+"$grasp" batch data/a/box.obj -o mixed.jsonl "${opts[@]}" 2>/dev/null
+"$grasp" batch data/a -o mixed.jsonl "${opts[@]}" --mu 0.7 --units mm --resume 2>err >/dev/null
+rc=$?
+[ $rc = 2 ] && grep -q "planned with other settings" err && grep -q "settings.mu: 0.5 -> 0.7" err &&
+  grep -q 'mesh.units: "m" -> "mm"' err && [ "$(wc -l <mixed.jsonl)" = 1 ] && ok ||
+  bad "--resume with other settings: exit $rc, $(cat err)"
+"$grasp" batch data/a -o mixed.jsonl "${opts[@]}" --mu 0.7 --resume --resume-any-settings 2>/dev/null
+[ "$(wc -l <mixed.jsonl)" = 4 ] && ok || bad "--resume-any-settings"
+
+# An object that plans but where no grasp holds has its own status and fails the run.
+"$grasp" batch data/a/mug.obj -o heavy.jsonl --mass 50 "${opts[@]}" --summary heavy.json 2>err
+rc=$?
+"$py" -c "
+import json
+r = json.loads(open('heavy.jsonl').read())
+assert r['status'] == 'no_grasp' and r['grasps'] and 'max_finger_force' in r['stats']['why_none'], r['status']
+s = json.load(open('heavy.json'))
+assert (s['ok'], s['no_grasp'], s['failed']) == (0, 1, 0), s
+" && [ $rc = 1 ] && grep -q "no grasp holds: 1" err && ok || bad "no_grasp: exit $rc, $(cat err)"
+
+# --list: space around a path is cut; a missing path is that path's error record.
+printf '  data/a/box.obj  \n\tmissing/gone.obj\n' >spaced.txt
+"$grasp" batch --list spaced.txt -o spaced.jsonl "${opts[@]}" 2>/dev/null
+rc=$?
+"$py" -c "
+import json
+by = {r['mesh']: r for r in map(json.loads, open('spaced.jsonl'))}
+assert by['data/a/box.obj']['status'] == 'ok', by
+gone = by['missing/gone.obj']
+assert gone['status'] == 'error' and 'no such file' in gone['error'], gone
+" && [ $rc = 1 ] && ok || bad "--list with spaces and a missing path (exit $rc)"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

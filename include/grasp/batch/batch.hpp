@@ -31,6 +31,9 @@ struct BatchOptions {
   /// With resume: plan again the objects whose records are errors (their old records
   /// are removed first); without it error records are final, like ok ones.
   bool retry_errors{false};
+  /// With resume: take an output whose records were planned with other settings
+  /// (by default that is refused, with the differences listed).
+  bool resume_any_settings{false};
   Isolation isolation{Isolation::kProcess};
   /// kProcess: a worker planning one object longer than this is killed and the object
   /// gets a "timeout" record [s]; 0: no limit. The default is some 20 times what a
@@ -45,7 +48,8 @@ struct BatchOptions {
 struct BatchSummary {
   int objects{0};           ///< in this run's list, including those resumed
   int resumed{0};           ///< records already in the output
-  int ok{0};                ///< planned (this run and resumed)
+  int ok{0};                ///< planned, and a grasp holds (this run and resumed)
+  int no_grasp{0};          ///< planned, but no returned grasp holds (a failure for the exit code)
   int failed{0};            ///< error records (this run and resumed)
   int grasps{0};            ///< in all ok records
   bool interrupted{false};  ///< stopped before every object had a record
@@ -72,7 +76,8 @@ BatchSummary run_batch(const std::vector<std::string>& meshes, const BatchOption
                        const std::atomic<bool>& stop, const BatchCallback& on_record);
 
 /// The summary as indented JSON with a final newline: {"objects", "resumed", "ok",
-/// "failed", "failed_by_cause": {CAUSE: N}, "grasps", "interrupted", "seconds"}.
+/// "no_grasp", "failed", "failed_by_cause": {CAUSE: N}, "grasps", "interrupted",
+/// "seconds"}.
 std::string summary_json(const BatchSummary& s);
 
 }  // namespace grasp

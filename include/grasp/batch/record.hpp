@@ -20,10 +20,13 @@ namespace grasp {
 /// "error", "error", "error_cause", "error_kind", "elapsed_s"}. The other fields
 /// are read from it.
 struct BatchRecord {
-  std::string mesh;                  ///< the path as listed
-  bool ok{false};                    ///< "status": "ok" (planned; grasps may be none)
-  std::string error;                 ///< the message, when not ok
-  std::string error_cause;           ///< its gist, to group failures ("cannot open"), when not ok
+  std::string mesh;  ///< the path as listed
+  /// "ok" (planned, and a returned grasp holds), "no_grasp" (planned: the record has
+  /// the plan, but no returned grasp holds; stats.why_none says why) or "error".
+  std::string status;
+  bool ok{false};           ///< status "ok"
+  std::string error;        ///< the message, when not ok
+  std::string error_cause;  ///< its gist, to group failures ("cannot open"), when not ok
   /// When not ok: "invalid_input", "internal", or from a worker process "crashed"
   /// (the record's "signal" and "signal_name" say by which signal), "timeout",
   /// "out_of_memory".

@@ -13,4 +13,7 @@ namespace grasp {
 /// The document `grasp plan` prints: mesh, load, hand, settings, stats, grasps.
 nlohmann::ordered_json plan_json(const MeshPlan& plan);
 
+/// The document's "settings" object for these options (what shapes the grasps).
+nlohmann::ordered_json plan_settings_json(const PlanOptions& options);
+
 }  // namespace grasp
