@@ -429,7 +429,7 @@ interaction: "paper", "combinatorial", "lp" or "centroid" (only n > 4 and coplan
 Raises ValueError naming the argument ("mu[1]: ...") for bad input.)");
 
   py::list reasons;  // BatchSolution.reason's codes, as sentences
-  for (int r = 0; r <= static_cast<int>(Infeasibility::kNotEquilibrated); ++r)
+  for (int r = 0; r <= static_cast<int>(Infeasibility::kNearSingular); ++r)
     reasons.append(describe(static_cast<Infeasibility>(r)));
   m.attr("REASONS") = py::tuple(reasons);
 

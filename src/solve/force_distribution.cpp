@@ -22,6 +22,9 @@ const char* describe(Infeasibility reason) {
       return "the contacts are collinear: no moment about their common line can be resisted";
     case Infeasibility::kContactAtCentroid:
       return "a contact lies at the contact centroid, so its interaction direction is undefined";
+    case Infeasibility::kNearSingular:
+      return "the grasp is nearly singular: a finger's force would exceed a million times the "
+             "load; spread the contacts or change their normals";
     case Infeasibility::kNotEquilibrated:
       return "the contacts cannot balance the load";
   }
@@ -113,12 +116,15 @@ bool solve_fast(const Contact* contacts, const Wrench& load, const SolveOptions&
                     load.couple_O.y(), load.couple_O.z(), k);
   if (!k.ok) return false;
   ForceDistribution& d = *out;
-  // Equilibrium holds by construction for n >= 3: the residual and the other
-  // diagnostics only when asked for, and for n = 2 always (it decides feasibility).
+  // Equilibrium holds by construction for n >= 3 up to rounding: the residual, which
+  // then decides feasibility, and the other diagnostics only when asked for (the
+  // planner's candidate screen does without), and for n = 2 always.
   const bool diagnostics = N == 2 || options.diagnostics;
   kw::Sums sums;
+  double largest2 = 0.0;  // the largest |F_i|^2
   for (int i = 0; i < N; ++i) {
     const kw::Force g = kw::contact_force(k, i);
+    largest2 = kw::max2(largest2, g.Gx * g.Gx + g.Gy * g.Gy + g.Gz * g.Gz);
     ContactForces& ci = d.contacts[i];
     ci.equilibrating_force_O = Vector3d(g.qx, g.qy, g.qz);
     ci.interaction_force_O = Vector3d(g.Ix, g.Iy, g.Iz);
@@ -144,11 +150,14 @@ bool solve_fast(const Contact* contacts, const Wrench& load, const SolveOptions&
       ci.normal_force_predicted = kNaN;
     }
   }
+  // A near-singular grasp: the general path recomputes and says so.
+  if (!(largest2 <= kw::force_bound2(k))) return false;
   if (diagnostics) {
     const kw::Residual r = kw::residual(k, sums);
-    // Two contacts and a load with a moment about their line: the general path
-    // recomputes and explains.
-    if (N == 2 && !(r.relative <= options.feasibility_tolerance)) return false;
+    // Two contacts and a load with a moment about their line, or a solution that
+    // rounding has left off balance (contacts far from the origin, an ill-conditioned
+    // grasp): the general path recomputes, judges by the same rule and explains.
+    if (!(r.relative <= options.feasibility_tolerance)) return false;
     d.residual_force = r.force;
     d.residual_moment = r.moment;
     d.residual_relative = r.relative;

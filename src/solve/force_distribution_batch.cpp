@@ -89,7 +89,8 @@ Wrench GraspBatch::load(std::size_t g) const {
 // projected triangle is thin when the wrench axis nearly lies in the contact plane),
 // so merely "equal closed forms" disagree there by more than 1e-12.
 // Where the core gives up (zero load or pure couple, contacts on the axis, collinear
-// projected contacts, a contact at the centroid, n = 2 with a residual above the
+// projected contacts, a contact at the centroid, a near-singular grasp, n = 2 with a
+// residual above the
 // tolerance) the kernel marks the grasp (scale = NaN) and solve_batch re-solves it with
 // solve_force_distribution itself.
 //
@@ -136,21 +137,24 @@ inline __attribute__((always_inline)) void kernel_body(GRASP_BATCH_PARAMS) {
                       0.0, 0.0, mx[g], my[g], mz[g], k);
     // Forces in O: R Feq_B - s r_i; F_iI = s d_i; tan(phi) = T_i / (s d_i^2 - A_i).
     kw::Sums sums;
+    double largest2 = 0.0;
 #pragma GCC unroll 8
     for (int i = 0; i < N; ++i) {
       const kw::Force f = kw::contact_force(k, i);
+      largest2 = kw::max2(largest2, f.Gx * f.Gx + f.Gy * f.Gy + f.Gz * f.Gz);
       const std::size_t at = static_cast<std::size_t>(i) * stride + g;
       oFx[at] = f.Gx;
       oFy[at] = f.Gy;
       oFz[at] = f.Gz;
       oFI[at] = k.s * __builtin_sqrt(k.D2[i]);
       otan[at] = kw::tan_phi(k.T[i], k.s * k.D2[i] - k.A[i]);
-      if constexpr (N == 2) kw::accumulate(k, i, f, sums);
+      kw::accumulate(k, i, f, sums);
     }
-    bool ok = k.ok;
-    // Two contacts carry only loads without a moment about their line: the
-    // one-grasp path keeps its answer only when it balances the load.
-    if constexpr (N == 2) ok &= kw::residual(k, sums).relative <= tolerance;
+    bool ok = k.ok & (largest2 <= kw::force_bound2(k));  // else near-singular
+    // The one-grasp path (with its default diagnostics) keeps its answer only when it
+    // balances the load to the tolerance: two contacts and a moment about their line,
+    // or rounding on a grasp far from the origin.
+    ok &= kw::residual(k, sums).relative <= tolerance;
     // s is never NaN (max2 keeps the running maximum against NaN), so NaN marks a
     // grasp for the one-grasp path. No byte store here: a uint8 output would make
     // the vectoriser process 64 grasps at a time and spill everything.

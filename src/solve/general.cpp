@@ -171,7 +171,7 @@ void load_axis(const Wrench& load, BodyGrasp* g, Vector3d* u, Vector3d* a_C, Wre
   *a_C = Vector3d::Zero();  // axis point nearest O, relative to O
   g->f = 0.0;
   g->c = 0.0;
-  if (fnorm > 0.0 && fnorm * g->L > kDegenerate * mnorm) {
+  if (fnorm > 0.0 && fnorm * g->L > kPureCoupleRatio * mnorm) {
     *u = F / fnorm;
     g->f = fnorm;
     g->c = u->dot(M_C);
@@ -417,6 +417,12 @@ void assemble_contact(const BodyGrasp& g, const InteractionNeeds& need, const Ve
 
 // Equilibrium check: never hand back a silent least-squares answer. Sets the
 // residuals, feasible and reason.
+double largest_force(const ForceDistribution& d, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) m = std::max(m, d.contacts[i].force_O.norm());
+  return m;
+}
+
 void judge_equilibrium(const BodyGrasp& g, const Contact* contacts, bool at_centroid,
                        double tolerance, ForceDistribution* d) {
   const int n = g.n;
@@ -441,6 +447,9 @@ void judge_equilibrium(const BodyGrasp& g, const Contact* contacts, bool at_cent
   } else if (!(d->residual_relative <= tolerance)) {
     d->feasible = false;
     d->reason = classify_failure(g.q_B.data(), n);
+  } else if (largest_force(*d, n) > kMaxForceRatio * (g.fnorm + g.mnorm / Lsafe)) {
+    d->feasible = false;
+    d->reason = Infeasibility::kNearSingular;
   } else {
     d->feasible = true;
     d->reason = Infeasibility::kNone;

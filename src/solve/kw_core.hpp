@@ -22,6 +22,7 @@ namespace grasp::detail::kw {
 #define GRASP_KW_INLINE inline __attribute__((always_inline))
 
 inline constexpr double kDegenerate = 1e-12;  // as detail::kDegenerate
+inline constexpr double kMaxForceRatio = 1e6;  // as grasp::kMaxForceRatio
 
 // std::max(a, b) spelled out, so that it inlines in the vectorised loop.
 GRASP_KW_INLINE double max2(double a, double b) { return a < b ? b : a; }
@@ -80,8 +81,9 @@ GRASP_KW_INLINE void solve_core(const In& in, double Fx, double Fy, double Fz, d
     k.rz[i] = k.rz[i] - Oz;
     L2 += k.rx[i] * k.rx[i] + k.ry[i] * k.ry[i] + k.rz[i] * k.rz[i];
   }
-  // A force negligible against the couple is a pure couple: the general path's.
-  bool ok = (f2 * L2 * inv_n > 1e-24 * m2) & (L2 > 0);
+  // A force negligible against the couple is a pure couple: the general path's
+  // (f L > kPureCoupleRatio |M|, squared).
+  bool ok = (f2 * L2 * inv_n > 1e-20 * m2) & (L2 > 0);
 
   const double f = __builtin_sqrt(f2);
   const double inv_f = 1.0 / f;
@@ -183,6 +185,15 @@ GRASP_KW_INLINE Force contact_force(const Core<N>& k, int i) {
   o.Ix = -k.s * k.rx[i], o.Iy = -k.s * k.ry[i], o.Iz = -k.s * k.rz[i];
   o.Gx = o.qx + o.Ix, o.Gy = o.qy + o.Iy, o.Gz = o.qz + o.Iz;
   return o;
+}
+
+// The largest |F_i|^2 a grasp may need before it counts as near-singular:
+// (kMaxForceRatio (|F| + |M|/L))^2, M about the centroid, L = sqrt(L2 / N).
+template <int N>
+GRASP_KW_INLINE double force_bound2(const Core<N>& k) {
+  const double bound =
+      kMaxForceRatio * (k.f + __builtin_sqrt(k.m2) / __builtin_sqrt(k.L2 * (1.0 / N)));
+  return bound * bound;
 }
 
 // Predicted tan(phi) = T_i / (s d_i^2 - A_i): NaN where the finger would pull, 0 for

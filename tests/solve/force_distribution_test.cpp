@@ -1,5 +1,6 @@
 // Golden tests from the paper's worked examples, and the degenerate cases.
 #include "grasp/solve/force_distribution.hpp"
+#include "grasp/solve/force_distribution_batch.hpp"
 
 #include <cmath>
 #include <random>
@@ -356,6 +357,72 @@ TEST(ForceDistribution, SkippingTheDiagnosticsLeavesEveryOtherFieldAlone) {
       EXPECT_GT(fast, 150) << "n = " << n;  // the fast path took most of them
     }
   }
+}
+
+}  // namespace
+}  // namespace grasp
+
+namespace grasp {
+namespace {
+
+// Three fingers on one face, and a load whose axis nearly lies in that face: the
+// planar system is close to singular and the forces grow as 1/tilt. Past a million
+// times the load the grasp is infeasible (kNearSingular) on every path, rather than
+// "solved" with meganewton forces.
+TEST(ForceDistribution, NearSingularGraspsAreInfeasibleWithAReason) {
+  const Vector3d up(0, 0, 1);
+  const std::vector<Contact> cs = {make_contact(Vector3d(0.02, 0, 0), up, 0.5),
+                                   make_contact(Vector3d(-0.01, 0.017, 0), up, 0.5),
+                                   make_contact(Vector3d(-0.01, -0.017, 0), up, 0.5)};
+  auto load = [](double tilt) {
+    Wrench w;
+    w.force_O = Vector3d(1, 0, tilt);
+    w.p_OP = Vector3d(0, 0, 0.01);
+    return w;
+  };
+  const ForceDistribution mild = solve_force_distribution(cs, load(1e-3));
+  ASSERT_TRUE(mild.feasible) << mild;
+  EXPECT_GT(mild.contacts[0].force_O.norm(), 100.0);  // large, yet under the bound
+  for (const Interaction in : {Interaction::kPaper, Interaction::kCentroid, Interaction::kLp}) {
+    for (const Method m : {Method::kI, Method::kII}) {
+      SolveOptions o;
+      o.method = m;
+      o.interaction = in;
+      const ForceDistribution d = solve_force_distribution(cs, load(1e-7), o);
+      EXPECT_FALSE(d.feasible) << to_string(m) << " " << to_string(in) << " " << d;
+      if (!d.feasible && m == Method::kI) {
+        EXPECT_EQ(d.reason, Infeasibility::kNearSingular);
+      }
+    }
+  }
+  // The planner's path (no diagnostics) says the same.
+  SolveOptions quick;
+  quick.diagnostics = false;
+  EXPECT_EQ(solve_force_distribution(cs, load(1e-7), quick).reason, Infeasibility::kNearSingular);
+  // And the batched solver, which re-solves what its kernel declines.
+  GraspBatch batch;
+  batch.resize(3, 2);
+  batch.set(0, cs.data(), load(1e-3));
+  batch.set(1, cs.data(), load(1e-7));
+  GraspBatchResult r;
+  solve_batch(batch, &r);
+  EXPECT_EQ(r.feasible[0], 1);
+  EXPECT_EQ(r.feasible[1], 0);
+  EXPECT_EQ(r.reason[1], static_cast<std::uint8_t>(Infeasibility::kNearSingular));
+}
+
+// A force whose axis would lie 1e10 grasp sizes away is a pure couple (the pitch
+// against the contacts' span), not a screw of pitch 1e9 m.
+TEST(ForceDistribution, ANegligibleForceBesideACoupleIsAPureCouple) {
+  Wrench w;
+  w.force_O = Vector3d(1e-9, 0, 0);
+  w.couple_O = Vector3d(0, 0, 1);
+  const ForceDistribution d = solve_force_distribution(hex_nut_contacts(), w);
+  EXPECT_EQ(d.axis.kind, WrenchKind::kPureCouple) << d;
+  EXPECT_TRUE(d.feasible) << d;
+  EXPECT_LE(d.residual_relative, 1e-9);
+  w.force_O = Vector3d(1e-6, 0, 0);  // 1e-6 N against 1 N m over 25 mm: still a screw
+  EXPECT_EQ(solve_force_distribution(hex_nut_contacts(), w).axis.kind, WrenchKind::kScrew);
 }
 
 }  // namespace

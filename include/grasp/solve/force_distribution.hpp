@@ -26,6 +26,12 @@ inline constexpr int kMaxContacts = 16;
 /// the arithmetic overflows; larger values are refused as out of range.
 inline constexpr double kMaxCoordinate = 1e6;
 inline constexpr double kMaxLoad = 1e12;
+/// See Infeasibility::kNearSingular.
+inline constexpr double kMaxForceRatio = 1e6;
+/// A load whose force f and couple M about the centroid have f L <= kPureCoupleRatio
+/// |M| (L the contacts' RMS distance from their centroid) is taken as a pure couple:
+/// the force's axis would lie more than 1e10 grasp sizes away (pitch against span).
+inline constexpr double kPureCoupleRatio = 1e-10;
 
 /// One fingertip point contact, in the object frame O.
 struct Contact {
@@ -61,6 +67,10 @@ enum class Infeasibility {
   kCollinearContacts,  ///< all contacts on one line: no moment about it can be resisted
   kContactAtCentroid,  ///< a contact coincides with the centroid: e_i is undefined
   kNotEquilibrated,    ///< any other load the contacts cannot balance
+  /// A near-singular grasp: some finger's force would exceed kMaxForceRatio times
+  /// the load's size |F| + |M|/L (M about the centroid, L the contacts' RMS distance
+  /// from it), e.g. three fingers on one face of a box.
+  kNearSingular,
 };
 /// A sentence a user can read, e.g. for JSON's "reason".
 const char* describe(Infeasibility reason);
