@@ -403,7 +403,6 @@ void bind_solution(py::module_& m) {
         return std::string("<grasp.Solution n=") + std::to_string(s.n()) +
                (s.d.feasible ? " feasible>" : " infeasible>");
       });
-
 }
 
 }  // namespace

@@ -27,10 +27,14 @@ std::string num(double x) {
   return os.str();
 }
 
+// A hand's lengths are under 10 m: anything longer is a unit slip (millimetres).
+constexpr double kMaxHandLength = 10.0;
+
 void require_positive(double x, const std::string& source, const char* field, const char* example) {
-  if (!std::isfinite(x) || !(x > 0.0))
-    fail(source, field,
-         "must be a positive finite length in metres, got " + num(x) + "; use e.g. " + example);
+  if (!(x > 0.0 && x <= kMaxHandLength))
+    fail(
+        source, field,
+        "must be a positive length in metres, at most 10, got " + num(x) + "; use e.g. " + example);
 }
 
 }  // namespace
@@ -76,9 +80,9 @@ HandModel hand_preset(const std::string& name) {
 
 void require_non_negative(double x, const std::string& source, const char* field,
                           const char* example) {
-  if (!std::isfinite(x) || x < 0.0)
+  if (!(x >= 0.0 && x <= kMaxHandLength))
     fail(source, field,
-         "must be a finite length >= 0 in metres, got " + num(x) + "; use e.g. " + example);
+         "must be a length in [0, 10] metres, got " + num(x) + "; use e.g. " + example);
 }
 
 void validate_hand(const HandModel& h, const std::string& source) {
@@ -102,9 +106,9 @@ void validate_hand(const HandModel& h, const std::string& source) {
   require_positive(h.palm_radius, source, "palm_radius", "0.04");
   require_positive(h.palm_thickness, source, "palm_thickness", "0.01");
   require_positive(h.palm_offset, source, "palm_offset", "0.11");
-  if (!std::isfinite(h.max_finger_force) || !(h.max_finger_force > 0.0))
+  if (!(h.max_finger_force > 0.0 && h.max_finger_force <= 1e6))
     fail(source, "max_finger_force",
-         "must be a positive finite force in newtons, got " + num(h.max_finger_force) +
+         "must be a positive force in newtons, at most 1e6, got " + num(h.max_finger_force) +
              "; use e.g. 20");
   if (!std::isfinite(h.contact_radius) || h.contact_radius < 0.0 ||
       h.contact_radius > h.finger_radius)

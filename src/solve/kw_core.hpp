@@ -21,7 +21,7 @@ namespace grasp::detail::kw {
 
 #define GRASP_KW_INLINE inline __attribute__((always_inline))
 
-inline constexpr double kDegenerate = 1e-12;  // as detail::kDegenerate
+inline constexpr double kDegenerate = 1e-12;   // as detail::kDegenerate
 inline constexpr double kMaxForceRatio = 1e6;  // as grasp::kMaxForceRatio
 
 // std::max(a, b) spelled out, so that it inlines in the vectorised loop.

@@ -164,9 +164,17 @@ TEST(HandJson, InvalidFieldsAreNamed) {
   expect_invalid(R"({"contact_radius": 0.02, "finger_radius": 0.01})", "contact_radius:");
   expect_invalid(R"({"tcp_to_flange": 0})", "tcp_to_flange: must be a positive");
   expect_invalid(R"({"pregrasp_distance": -0.01})",
-                 "pregrasp_distance: must be a finite length >= 0");
+                 "pregrasp_distance: must be a length in [0, 10] metres");
   expect_invalid(R"({"retreat_distance": "far"})", "retreat_distance: must be a number");
   expect_invalid(R"({"pregrasp_opening_margin": -1})", "pregrasp_opening_margin:");
+  // Lengths past 10 m (a file in millimetres) and absurd forces are refused too.
+  expect_invalid(R"({"finger_length": 80})",
+                 "finger_length: must be a positive length in metres, at most 10");
+  expect_invalid(R"({"aperture": 1e300})", "aperture: must be a positive length");
+  expect_invalid(R"({"max_finger_force": 1e9})",
+                 "max_finger_force: must be a positive force in newtons, at most 1e6");
+  expect_invalid(R"({"min_fingers": 3, "max_fingers": 9})",
+                 "max_fingers: must be in min_fingers..5 (3..5), got 9; lower it to 5 or less");
   expect_invalid(R"({"min_fingers": 1})", "min_fingers: must be in 2..5");
   expect_invalid(R"({"min_fingers": 6, "max_fingers": 6})", "min_fingers:");
   expect_invalid(R"({"min_fingers": 3.5})", "min_fingers: must be an integer");
