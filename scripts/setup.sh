@@ -15,7 +15,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libjs-three chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-build python3-wheel
-  python3-setuptools python3-pip python3-matplotlib
+  python3-setuptools python3-pip python3-venv python3-matplotlib
 )
 
 missing=()
