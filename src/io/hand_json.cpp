@@ -126,7 +126,7 @@ void add_frame_contract(const HandModel& h, ordered_json* j) {
 HandModel parse_hand_json(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text);
+    j = json_read::parse_unique_keys(text, source);
   } catch (const json::parse_error& e) {
     throw std::invalid_argument(source + ": not valid JSON (" + e.what() +
                                 "); fix the syntax at that byte");

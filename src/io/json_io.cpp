@@ -128,7 +128,7 @@ std::string read_text_file(const std::string& path) {
 
 json parse_json_text(const std::string& text, const std::string& source) {
   try {
-    return json::parse(text);
+    return json_read::parse_unique_keys(text, source);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw std::invalid_argument(source + ": not valid JSON: " + e.what());
   }

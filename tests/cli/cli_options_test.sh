@@ -104,6 +104,23 @@ for args, needle in [
     if code != 2 or needle not in err:
         failures.append("%s: exit %d, %r (wanted %r)" % (" ".join(args[2:]), code, err[:200], needle))
 
+# A key given twice in a JSON input is refused, not resolved to its last value.
+open("dup.json", "w").write('{"contacts": [{"position": [0.02, 0, 0]}, {"position": [-0.02, 0, 0]}],'
+                            ' "load": {"force": [0, 0, 1]}, "mu": 0.5, "mu": 0.9}')
+open("dup_hand.json", "w").write('{"name": "x", "finger_radius": 0.01, "finger_radius": 0.02}')
+open("siblings.json", "w").write('{"contacts": [{"position": [0.02, 0, 0], "mu": 0.5},'
+                                 ' {"position": [-0.02, 0, 0], "mu": 0.5}], "load": {"force": [0, 0, 1]}}')
+for args, needle in [(["solve", "dup.json"], 'dup.json: the key "mu" appears twice'),
+                     (["plan", mug, "--hand", "dup_hand.json"], 'the key "finger_radius" appears twice')]:
+    code, out, err = run(args)
+    checked += 1
+    if code != 2 or needle not in err or out:
+        failures.append("%s: exit %d, %r" % (" ".join(args), code, err[:200]))
+code, out, err = run(["solve", "siblings.json", "--format", "json"])
+checked += 1
+if code != 0:
+    failures.append("the same key in sibling objects was refused: %r" % err[:200])
+
 for f in failures: print("FAIL:", f)
 print("%d checked, %d failed" % (checked, len(failures)))
 sys.exit(1 if failures else 0)
