@@ -57,17 +57,6 @@ void stop_on_signals() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-// Whether two paths name the same file, existing or not ("" names none).
-bool same_file(const std::string& a, const std::string& b) {
-  if (a.empty() || b.empty()) return false;
-  std::error_code ec;
-  const auto resolved = [&ec](const std::string& p) {
-    return std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec)
-        .lexically_normal();
-  };
-  return resolved(a) == resolved(b);
-}
-
 // The outputs must be three different files: else one would overwrite another.
 void refuse_colliding_outputs(const std::string& output, const std::string& csv,
                               const std::string& summary) {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -44,6 +45,25 @@ void emit(const std::string& text, const std::string& output) {
   } else {
     write_file_atomically(output, text);
   }
+}
+
+// Whether two paths name the same file, existing or not ("" names none).
+bool same_file(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty() || a == "-" || b == "-") return false;
+  std::error_code ec;
+  const auto resolved = [&ec](const std::string& p) {
+    return std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec)
+        .lexically_normal();
+  };
+  return resolved(a) == resolved(b);
+}
+
+void refuse_same_files(const std::vector<std::pair<std::string, std::string>>& paths) {
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (same_file(paths[i].second, paths[j].second))
+        throw std::invalid_argument(paths[i].second + ": " + paths[j].first + " and " +
+                                    paths[i].first + " name the same file; give each its own path");
 }
 
 CLI::Option* add_count_option(CLI::App* cmd, const std::string& name, std::uint64_t* target,

@@ -38,6 +38,13 @@ Command add_export_command(CLI::App& app);
 // --frame-id and --opening-joint (export, and plan --moveit).
 void add_moveit_options(CLI::App* cmd, MoveItOptions* o);
 
+// Whether two paths name the same file, existing or not ("" and "-" name none).
+bool same_file(const std::string& a, const std::string& b);
+
+// Refuses (std::invalid_argument) two of `paths` that name the same file: each pair
+// is {option, path}; an output that is an input would be destroyed.
+void refuse_same_files(const std::vector<std::pair<std::string, std::string>>& paths);
+
 // Writes text to standard output ("" or "-") or atomically to the file.
 // @throws OutputError.
 void emit(const std::string& text, const std::string& output);

@@ -17,6 +17,7 @@ struct ExportArgs {
 };
 
 int run_export(const ExportArgs& args) {
+  refuse_same_files({{"the input", args.input}, {"-o", args.output}});
   emit(moveit_grasps_yaml(read_text_file(args.input), args.input, args.moveit), args.output);
   return kExitOk;
 }

@@ -28,6 +28,10 @@ struct PlanCommandArgs {
 };
 
 int run_plan(const PlanCommandArgs& args) {
+  refuse_same_files({{"the mesh", args.plan.request.mesh_path},
+                     {"-o", args.output},
+                     {"--html", args.html},
+                     {"--moveit", args.moveit}});
   const MeshPlan plan = plan_mesh(build_request(args.plan));
   print_warnings(plan.warnings, args.style.verbosity());
   const std::string text = dump_pretty(plan_json(plan));

@@ -22,6 +22,7 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 int run_view(const ViewArgs& args) {
+  refuse_same_files({{"the input", args.input}, {"-o", args.output}});
   const std::string text = read_text_file(args.input);
   std::vector<std::string> warnings;
   std::string html;

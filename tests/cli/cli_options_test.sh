@@ -121,6 +121,26 @@ checked += 1
 if code != 0:
     failures.append("the same key in sibling objects was refused: %r" % err[:200])
 
+# Outputs that would overwrite each other, or an input: refused before anything is written.
+import os
+subprocess.run([grasp, "plan", mug, "--top", "1", "-o", "plan.json"], capture_output=True)
+before = open("plan.json").read()
+for args, needle in [
+    (["plan", mug, "-o", "out.json", "--html", "./out.json"], "-o and --html name the same file"),
+    (["plan", mug, "-o", "out.json", "--moveit", "out.json"], "-o and --moveit name the same file"),
+    (["plan", mug, "--html", "o.html", "--moveit", "o.html"], "--html and --moveit name the same file"),
+    (["plan", mug, "-o", mug], "the mesh and -o name the same file"),
+    (["view", "plan.json", "-o", "plan.json"], "the input and -o name the same file"),
+    (["export", "plan.json", "--to", "moveit", "-o", "./plan.json"], "the input and -o name the same file"),
+]:
+    code, out, err = run(args)
+    checked += 1
+    if code != 2 or needle not in err:
+        failures.append("%s: exit %d, %r (wanted %r)" % (" ".join(args[1:]), code, err[:200], needle))
+checked += 1
+if os.path.exists("out.json") or os.path.exists("o.html") or open("plan.json").read() != before:
+    failures.append("a refused run wrote or changed a file")
+
 for f in failures: print("FAIL:", f)
 print("%d checked, %d failed" % (checked, len(failures)))
 sys.exit(1 if failures else 0)
