@@ -62,7 +62,7 @@ class Tally {
   explicit Tally(int objects) { summary_.objects = objects; }
   void add(const BatchRecord& r) {
     if (r.status != "error") {
-      ++(r.ok ? summary_.ok : summary_.no_grasp);
+      ++(r.ok() ? summary_.ok : summary_.no_grasp);
       summary_.grasps += r.grasps;
     } else {
       ++summary_.failed;
@@ -110,8 +110,8 @@ void check_settings(const std::vector<BatchRecord>& records,
 }
 
 std::unordered_set<std::string> resume(const std::vector<std::string>& meshes,
-                                       const std::string& output, bool retry_errors,
                                        const BatchOptions& options, Tally* tally) {
+  const std::string& output = options.output;
   const std::unordered_set<std::string> listed(meshes.begin(), meshes.end());
   std::unordered_set<std::string> done;
   std::string kept;
@@ -119,7 +119,7 @@ std::unordered_set<std::string> resume(const std::vector<std::string>& meshes,
   const std::vector<BatchRecord> records = read_complete_records(output, true);
   check_settings(records, listed, options, output);
   for (const BatchRecord& r : records) {
-    if (retry_errors && r.status == "error" && listed.count(r.mesh)) {
+    if (options.retry_errors && r.status == "error" && listed.count(r.mesh)) {
       dropped = true;
       continue;
     }
@@ -153,7 +153,7 @@ BatchSummary run_batch(const std::vector<std::string>& meshes, const BatchOption
   const auto t0 = Clock::now();
   Tally tally(static_cast<int>(meshes.size()));
   std::unordered_set<std::string> done;
-  if (options.resume) done = resume(meshes, options.output, options.retry_errors, options, &tally);
+  if (options.resume) done = resume(meshes, options, &tally);
   RecordFile file(options.output, options.resume);
 
   std::vector<std::string> todo;

@@ -30,7 +30,6 @@ BatchRecord from_json(const ordered_json& j, std::string line) {
   BatchRecord r;
   r.mesh = j["mesh"].get<std::string>();
   r.status = j["status"].get<std::string>();
-  r.ok = r.status == "ok";
   if (r.status == "error") {
     r.error = value_or<std::string>(j, "error", "");
     r.error_cause = value_or<std::string>(j, "error_cause", "error");
@@ -79,11 +78,15 @@ BatchRecord error_record(const std::string& mesh, const std::string& error,
   rec["error_kind"] = kind;
   if (signal > 0) {
     rec["signal"] = signal;
-    const char* abbrev = sigabbrev_np(signal);
-    rec["signal_name"] = abbrev ? std::string("SIG") + abbrev : std::to_string(signal);
+    rec["signal_name"] = signal_name(signal);
   }
   rec["elapsed_s"] = elapsed_s;
   return from_json(rec, rec.dump());
+}
+
+std::string signal_name(int signal) {
+  const char* abbrev = sigabbrev_np(signal);
+  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(signal);
 }
 
 BatchRecord out_of_memory_record(const std::string& mesh, double elapsed_s) {

@@ -20,6 +20,9 @@ BatchRecord ok_record(const std::string& mesh, const MeshPlan& plan, double elap
 BatchRecord error_record(const std::string& mesh, const std::string& error,
                          const std::string& cause, const std::string& kind, double elapsed_s,
                          int signal = 0);
+/// "SIGSEGV" for 11 (else "signal N").
+std::string signal_name(int signal);
+
 /// The record of a plan that ran out of memory (std::bad_alloc: under --max-memory,
 /// the worker's address-space limit): kind "out_of_memory".
 BatchRecord out_of_memory_record(const std::string& mesh, double elapsed_s);

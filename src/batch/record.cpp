@@ -52,7 +52,7 @@ void write_csv_row(std::ostream& os, const BatchRecord& r) {
 }  // namespace
 
 bool operator==(const BatchRecord& a, const BatchRecord& b) {
-  return a.mesh == b.mesh && a.status == b.status && a.ok == b.ok && a.error == b.error &&
+  return a.mesh == b.mesh && a.status == b.status && a.error == b.error &&
          a.error_cause == b.error_cause && a.error_kind == b.error_kind &&
          a.elapsed_s == b.elapsed_s && a.triangles == b.triangles && a.grasps == b.grasps &&
          a.holding == b.holding && a.best_score == b.best_score &&

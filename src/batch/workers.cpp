@@ -152,11 +152,6 @@ struct Worker {
   Clock::time_point started;
 };
 
-std::string signal_name(int sig) {
-  const char* abbrev = sigabbrev_np(sig);
-  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(sig);
-}
-
 class Pool {
  public:
   Pool(const std::vector<std::string>& todo, const BatchOptions& options,
@@ -311,8 +306,8 @@ class Pool {
     BatchRecord rec;
     if (WIFSIGNALED(status)) {
       const int sig = WTERMSIG(status);
-      msg += "crashed with " + signal_name(sig) + " (" + strsignal(sig) + ")";
-      cause += " (" + signal_name(sig) + ")";
+      msg += "crashed with " + batch_json::signal_name(sig) + " (" + strsignal(sig) + ")";
+      cause += " (" + batch_json::signal_name(sig) + ")";
       rec = batch_json::error_record(mesh,
                                      msg +
                                          "; the file may trip a bug in a mesh library, "

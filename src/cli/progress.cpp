@@ -39,7 +39,7 @@ void print_bar(const BatchSummary& s, const Rates& r) {
 void print_json_line(const BatchRecord& record, const BatchSummary& s, const Rates& r) {
   const nlohmann::ordered_json j{
       {"done", r.done},     {"objects", s.objects},    {"mesh", record.mesh},
-      {"ok", record.ok},    {"status", record.status}, {"elapsed_s", record.elapsed_s},
+      {"ok", record.ok()},  {"status", record.status}, {"elapsed_s", record.elapsed_s},
       {"failed", s.failed}, {"rate_per_s", r.per_s},   {"eta_s", r.eta_s}};
   std::cerr << j.dump() << std::endl;
 }

@@ -54,10 +54,7 @@ void set_term(Weights* w, const std::string& term, double value, Spelling spelli
   const std::string option = option_name(t.option, spelling);
   for (const auto& [name, member] : t.terms) {
     if (term != name) continue;
-    if (!(value >= 0 && value <= 1e6))
-      throw InputError(option + ": " + term + ": must be a number in [0, 1e6], got " +
-                       number_text(value));
-    w->*member = value;
+    w->*member = value;  // its range is check_weights's, which check_request runs
     return;
   }
   throw InputError(option + ": unknown term '" + term + "'; use " + term_list(t));

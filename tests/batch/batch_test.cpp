@@ -122,7 +122,7 @@ TEST(RunBatch, ResumeRedoesATornLastRecord) {
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[0].line, box_line);
   EXPECT_EQ(records[1].mesh, d.cylinder);
-  EXPECT_TRUE(records[1].ok);
+  EXPECT_TRUE(records[1].ok());
 }
 
 TEST(RunBatch, ResumeCountsOnlyTheListedMeshes) {

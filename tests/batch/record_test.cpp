@@ -47,7 +47,7 @@ TEST(ReadCompleteRecords, ReadsTheFieldsOfEachRecord) {
   ASSERT_EQ(records.size(), 2u);
   const BatchRecord& ok = records[0];
   EXPECT_EQ(ok.mesh, "a.obj");
-  EXPECT_TRUE(ok.ok);
+  EXPECT_TRUE(ok.ok());
   EXPECT_EQ(ok.elapsed_s, 0.25);
   EXPECT_EQ(ok.triangles, 12u);
   EXPECT_EQ(ok.grasps, 2);
@@ -57,7 +57,7 @@ TEST(ReadCompleteRecords, ReadsTheFieldsOfEachRecord) {
   EXPECT_EQ(ok.error, "");
   EXPECT_EQ(ok.line, kOkLine);
   const BatchRecord& bad = records[1];
-  EXPECT_FALSE(bad.ok);
+  EXPECT_FALSE(bad.ok());
   EXPECT_EQ(bad.error, "b \"x\".stl: cannot open: gone");
   EXPECT_EQ(bad.error_cause, "cannot open");
   EXPECT_EQ(bad.error_kind, "invalid_input");
@@ -136,7 +136,7 @@ TEST(PlanRecord, RecordsAMeshThatCannotBePlanned) {
   PlanRequest request = testing::quick_request();
   request.mesh_path = dir.write("broken.stl", "not a mesh");
   const BatchRecord r = plan_record(request);
-  EXPECT_FALSE(r.ok) << r;
+  EXPECT_FALSE(r.ok()) << r;
   EXPECT_EQ(r.mesh, request.mesh_path);
   EXPECT_EQ(r.error_kind, "invalid_input");
   EXPECT_EQ(r.error.rfind(request.mesh_path + ": ", 0), 0u) << r.error;
@@ -153,7 +153,7 @@ TEST(PlanRecord, HoldsWhatGraspPlanPrints) {
   request.mesh_path = testing::shipped_mesh("box.obj");
   request.plan.threads = 1;
   const BatchRecord r = plan_record(request);
-  ASSERT_TRUE(r.ok) << r;
+  ASSERT_TRUE(r.ok()) << r;
   const ordered_json j = ordered_json::parse(r.line);
   EXPECT_EQ(keys(j),
             (std::vector<std::string>{"mesh", "status", "elapsed_s", "warnings", "mesh_info",

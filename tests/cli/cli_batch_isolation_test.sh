@@ -25,6 +25,26 @@ faults="crash=mug.obj,hang=sphere.obj,oom=box.obj"
 # its workers, which are forks of it).
 workers_of() { pgrep -f -- "-o $1" || true; }
 
+# same_records A B [COUNT]: A and B hold one record per mesh each, the same ones
+# (timings aside), COUNT of them when given; with ALL_OK=1 every one is ok.
+same_records() {
+  ALL_OK=${ALL_OK:-0} "$py" - "$@" <<'PY'
+import json, os, sys
+def load(p):
+    out = {}
+    for line in open(p):
+        r = json.loads(line)
+        r.pop("elapsed_s"); r.get("stats", {}).pop("seconds", None)
+        assert r["mesh"] not in out, p + ": two records for " + r["mesh"]
+        out[r["mesh"]] = r
+    return out
+a, b = load(sys.argv[1]), load(sys.argv[2])
+assert a == b, (sorted(a), sorted(b))
+if len(sys.argv) > 3: assert len(a) == int(sys.argv[3]), len(a)
+if os.environ["ALL_OK"] == "1": assert all(r["status"] == "ok" for r in a.values())
+PY
+}
+
 # 1. The bad objects become typed error records; the good ones equal grasp plan.
 GRASP_BATCH_FAULT=$faults timeout 120 "$grasp" batch data -o run.jsonl "${opts[@]}" \
   --threads 2 --timeout 3 --max-memory 1024 2>err.txt
@@ -71,19 +91,7 @@ assert len(open('run.jsonl').readlines()) == 5
 timeout 60 "$grasp" batch data -o run.jsonl "${opts[@]}" --resume --retry-errors 2>/dev/null
 rc=$?
 "$grasp" batch data -o clean.jsonl "${opts[@]}" 2>/dev/null
-"$py" - <<'PY' && [ $rc = 0 ] && ok || bad "--retry-errors (exit $rc)"
-import json
-def load(p):
-    out = {}
-    for line in open(p):
-        r = json.loads(line)
-        r.pop("elapsed_s"); r.get("stats", {}).pop("seconds", None)
-        assert r["mesh"] not in out, "two records for " + r["mesh"]
-        out[r["mesh"]] = r
-    return out
-a, b = load("run.jsonl"), load("clean.jsonl")
-assert a == b and all(r["status"] == "ok" for r in a.values())
-PY
+ALL_OK=1 same_records run.jsonl clean.jsonl && [ $rc = 0 ] && ok || bad "--retry-errors (exit $rc)"
 "$grasp" batch data -o x.jsonl --retry-errors "${opts[@]}" >/dev/null 2>err.txt
 [ $? = 2 ] && grep -q -- "--retry-errors: give it with --resume" err.txt && ok ||
   bad "--retry-errors without --resume: $(cat err.txt)"
@@ -113,18 +121,7 @@ assert all(r['mesh'] != 'many/sphere.obj' for r in recs)  # in flight: left for 
 " && ok || bad "the interrupted output"
 "$grasp" batch many -o cut.jsonl "${opts[@]}" --threads 2 --resume 2>/dev/null
 "$grasp" batch many -o full.jsonl "${opts[@]}" --threads 2 2>/dev/null
-"$py" - <<'PY' && ok || bad "SIGTERM + --resume differs from an uninterrupted run"
-import json
-def load(p):
-    out = {}
-    for line in open(p):
-        r = json.loads(line)
-        r.pop("elapsed_s"); r.get("stats", {}).pop("seconds", None)
-        out[r["mesh"]] = r
-    return out
-a, b = load("cut.jsonl"), load("full.jsonl")
-assert a == b and len(a) == 13
-PY
+same_records cut.jsonl full.jsonl 13 && ok || bad "SIGTERM + --resume differs from an uninterrupted run"
 
 # 4. SIGKILL of the parent: the workers die with it (no orphan).
 GRASP_BATCH_FAULT=hang=sphere.obj "$grasp" batch many -o killed.jsonl "${opts[@]}" --threads 2 \
@@ -139,17 +136,7 @@ for _ in $(seq 1 100); do [ -z "$(workers_of killed.jsonl)" ] && break; sleep 0.
 
 # 5. --isolation none gives the same records (here, without faults).
 "$grasp" batch data -o none.jsonl "${opts[@]}" --isolation none 2>/dev/null
-"$py" - <<'PY' && ok || bad "--isolation none differs"
-import json
-def load(p):
-    out = {}
-    for line in open(p):
-        r = json.loads(line)
-        r.pop("elapsed_s"); r.get("stats", {}).pop("seconds", None)
-        out[r["mesh"]] = r
-    return out
-assert load("none.jsonl") == load("clean.jsonl")
-PY
+same_records none.jsonl clean.jsonl && ok || bad "--isolation none differs"
 "$grasp" batch data -o y.jsonl --isolation fork >/dev/null 2>err.txt
 [ $? = 2 ] && grep -q -- "--isolation" err.txt && ok || bad "bad --isolation value"
 "$grasp" batch data -o y.jsonl --timeout -1 >/dev/null 2>err.txt

@@ -24,7 +24,7 @@ struct BatchRecord {
   /// "ok" (planned, and a returned grasp holds), "no_grasp" (planned: the record has
   /// the plan, but no returned grasp holds; stats.why_none says why) or "error".
   std::string status;
-  bool ok{false};           ///< status "ok"
+  bool ok() const { return status == "ok"; }
   std::string error;        ///< the message, when not ok
   std::string error_cause;  ///< its gist, to group failures ("cannot open"), when not ok
   /// When not ok: "invalid_input", "internal", or from a worker process "crashed"

@@ -42,8 +42,8 @@ E value_named(const Names<E>& names, const std::string& name, const std::string&
 }
 
 /// Sets one term of the posture weights (`weights`) or of the ranking weights
-/// (`rank_weights`) by name. @throws InputError naming the option and the term for
-/// an unknown term or a value that is not a finite number >= 0.
+/// (`rank_weights`) by name. @throws InputError naming the option for an unknown
+/// term. The value's range is checked by check_request.
 void set_weight(HeuristicWeights* w, const std::string& term, double value, Spelling spelling);
 void set_weight(RankingWeights* w, const std::string& term, double value, Spelling spelling);
 
