@@ -27,6 +27,9 @@ find_package(OpenSSL REQUIRED)
 find_path(QHULL_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
 find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
 find_package(pugixml REQUIRED)
+# Kinematic hands: URDFs through liburdfdom (src/io/urdf_hand.cpp only).
+find_package(urdfdom REQUIRED)
+find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 
@@ -72,7 +75,11 @@ target_include_directories(grasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(grasp_core
   PUBLIC Eigen3::Eigen Threads::Threads grasp_warnings
   PRIVATE nlohmann_json::nlohmann_json ${GLPK_LIBRARY} ${QHULL_R_LIBRARY} assimp::assimp OpenSSL::Crypto gmp mpfr
-          pugixml::pugixml PkgConfig::MINIZIP)
+          pugixml::pugixml PkgConfig::MINIZIP fcl ${urdfdom_LIBRARIES} ${CONSOLE_BRIDGE_LIBRARY})
+target_include_directories(grasp_core PRIVATE ${urdfdom_INCLUDE_DIRS})
+# The shipped hands' folder, for `--hand NAME` from the build tree ($GRASP_HANDS_DIR wins).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/io/urdf_hand.cpp PROPERTIES
+  COMPILE_DEFINITIONS GRASP_SOURCE_HANDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/hands")
 # The viewer's pages embed three.js (Debian's libjs-three) and src/io/viewer/:
 # generated into one source at configure time, re-run when those files change.
 find_file(GRASP_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)

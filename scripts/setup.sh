@@ -3,7 +3,8 @@
 # (libjs-three: three.js, embedded in `grasp view`'s pages at build time;
 # chromium: the viewer's test renders the page in a real, headless browser;
 # pybind11-dev and python3-*: the Python module, its wheel and its tests;
-# python3-matplotlib: examples/plot_forces.py).
+# python3-matplotlib: examples/plot_forces.py;
+# liburdfdom-dev: kinematic hands are read from URDF).
 # Idempotent: packages already present are skipped, and nothing runs apt when
 # everything is there.
 set -euo pipefail
@@ -12,7 +13,7 @@ packages=(
   cmake g++ make python3 python3-jsonschema python3-yaml parallel
   libeigen3-dev libcli11-dev nlohmann-json3-dev libglpk-dev libssl-dev
   libassimp-dev libcgal-dev libfcl-dev libminizip-dev libpugixml-dev pkgconf libqhull-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev liburdfdom-dev
   libjs-three chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-build python3-wheel
   python3-setuptools python3-pip python3-venv python3-matplotlib

@@ -151,8 +151,8 @@ HandModel hand_arg(py::handle hand) {
   if (py::isinstance<py::str>(hand)) return load_hand(hand.cast<std::string>());
   if (py::isinstance<py::dict>(hand)) return parse_hand_json(json_dumps(hand), "hand");
   throw InputError(
-      "hand: must be a preset name ('three-finger', 'parallel-jaw'), a hand "
-      "file's path, or a dict of hand fields");
+      "hand: must be a preset name ('parallel-jaw', 'three-finger', 'four-finger', "
+      "'fingertips'), a hand file's path, or a dict of fingertip-model fields");
 }
 
 Eigen::Vector3d vec3_arg(py::handle v, const std::string& field) {
@@ -272,6 +272,8 @@ PlanRequest build_request(const PlanKwargs& k) {
     int& n = p.sampler.fingers;
     if (k.fingers.is_none() && (n < r.hand->min_fingers || n > r.hand->max_fingers))
       n = r.hand->min_fingers;
+  } else {
+    r.hand = load_hand(default_hand_name(p.sampler.fingers));
   }
   check_request(r, Spelling::kPython);
   return r;

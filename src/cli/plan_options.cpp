@@ -84,7 +84,9 @@ void add_sampling_options(CLI::App* cmd, PlanArgs* a) {
                   "Squeeze for mu/SAFETY, judge slip against mu (1 = the paper exactly)")
       ->default_str("1.25");
   cmd->add_option("--hand", a->hand,
-                  "Hand preset (three-finger, parallel-jaw) or JSON file; default by --fingers");
+                  "Hand: a preset (parallel-jaw, three-finger, four-finger: URDF hands; "
+                  "fingertips: the contact-level model), a URDF's grasp description or a "
+                  "fingertip-model JSON file; default by --fingers");
 }
 
 void add_ranking_options(CLI::App* cmd, PlanArgs* a, bool with_threads) {
@@ -149,6 +151,8 @@ PlanRequest build_request(const PlanArgs& args) {
     const bool given = args.fingers_option != nullptr && args.fingers_option->count() > 0;
     if (!given && (n < req.hand->min_fingers || n > req.hand->max_fingers))
       n = req.hand->min_fingers;
+  } else if (req.plan.sampler.fingers >= 2 && req.plan.sampler.fingers <= 5) {
+    req.hand = load_hand(default_hand_name(req.plan.sampler.fingers));
   }
   check_request(req, Spelling::kCli);
   return req;

@@ -10,6 +10,7 @@
 #include "io/json_read.hpp"
 
 #include "grasp/io/json_io.hpp"
+#include "grasp/io/urdf_hand.hpp"
 
 namespace grasp {
 namespace {
@@ -199,21 +200,72 @@ std::string hand_to_json(const HandModel& h) {
   return j.dump(2) + "\n";
 }
 
+std::string default_hand_name(int fingers) {
+  switch (fingers) {
+    case 2:
+      return "parallel-jaw";
+    case 3:
+      return "three-finger";
+    case 4:
+      return "four-finger";
+    default:
+      return "fingertips";
+  }
+}
+
 HandModel load_hand(const std::string& name_or_path) {
   for (const std::string& n : hand_preset_names())
     if (n == name_or_path) return hand_preset(n);
+  const std::string preset = kinematic_preset_path(name_or_path);
+  if (!preset.empty()) return hand_model_of(load_kinematic_hand(preset, true));
   std::error_code ec;
   if (!std::filesystem::exists(name_or_path, ec))
-    throw std::invalid_argument("hand '" + name_or_path +
-                                "': not a preset and no such file; use one of: " + preset_list() +
-                                ", or the path of a hand JSON file");
+    throw std::invalid_argument("hand '" + name_or_path + "': not a preset and no such file; use one of: " +
+                                preset_list() +
+                                ", parallel-jaw, three-finger, four-finger, or the path of a hand file "
+                                "(a URDF's grasp description, or a fingertip-model JSON)");
+  if (is_kinematic_hand_file(name_or_path)) return hand_model_of(load_kinematic_hand(name_or_path));
   return parse_hand_json(read_text_file(name_or_path), name_or_path);
 }
+
+namespace {
+
+const char* joint_type(JointType t) {
+  return t == JointType::kRevolute ? "revolute" : t == JointType::kPrismatic ? "prismatic" : "fixed";
+}
+
+// What a kinematic hand is made of: its URDF, moving joints and fingers.
+ordered_json kinematic_json(const KinematicHand& k) {
+  ordered_json joints = ordered_json::array();
+  for (const HandJoint& j : k.joints) {
+    if (j.dof < 0) continue;
+    ordered_json e = {{"name", j.name},     {"type", joint_type(j.type)}, {"lower", j.lower},
+                      {"upper", j.upper},   {"effort", j.effort},         {"actuated", !j.mimic}};
+    if (j.mimic) e["mimic"] = k.joints[k.dof_joint[j.dof]].name;
+    joints.push_back(e);
+  }
+  ordered_json fingers = ordered_json::array();
+  for (const KinematicFinger& f : k.fingers)
+    fingers.push_back({{"name", f.name},
+                       {"base_link", k.links[f.base_link].name},
+                       {"tip_link", k.links[f.tip_link].name},
+                       {"tip", f.tip.kind == FingertipGeometry::Kind::kSphere ? "sphere" : "pad"}});
+  return {{"path", k.urdf_path},
+          {"sha256", k.urdf_sha256},
+          {"description", k.description_path},
+          {"root_link", k.links[0].name},
+          {"joints", joints},
+          {"fingers", fingers}};
+}
+
+}  // namespace
 
 ordered_json hand_json(const HandModel& h, int fingers) {
   ordered_json j;
   j["name"] = h.name;
   j["fingers"] = fingers;
+  j["model"] = h.kinematic ? "urdf" : "fingertips";
+  if (h.kinematic) j["urdf"] = kinematic_json(*h.kinematic);
   add_finger_dimensions(h, &j);
   j["palm"] = h.has_palm ? ordered_json{{"radius", h.palm_radius},
                                         {"thickness", h.palm_thickness},

@@ -166,6 +166,36 @@ void add_frames_json(const GraspFrames& f, ordered_json* j) {
   (*j)["opening"] = num_json(f.opening);
 }
 
+// A kinematic grasp: the root link's pose and every moving joint's value.
+void add_kinematic_json(const PlannedGrasp& g, const KinematicHand& k, ordered_json* j) {
+  const KinematicGrasp& kg = g.kinematic;
+  HandPose root;
+  root.p_OH = kg.X_OR.translation();
+  root.R_OH = kg.X_OR.linear();
+  root.q_OH = Eigen::Quaterniond(root.R_OH).normalized();
+  if (root.q_OH.w() < 0) root.q_OH.coeffs() *= -1.0;
+  ordered_json palm = frame_json(root);
+  palm["link"] = k.links[0].name;
+  (*j)["palm"] = palm;
+  const Eigen::VectorXd grasp = joint_values(k, kg.q), pregrasp = joint_values(k, kg.q_pregrasp);
+  ordered_json names = ordered_json::array(), at = ordered_json::array(),
+               pre = ordered_json::array(), effort = ordered_json::array();
+  for (size_t i = 0; i < k.joints.size(); ++i) {
+    if (k.joints[i].dof < 0) continue;
+    names.push_back(k.joints[i].name);
+    at.push_back(num_json(grasp[static_cast<int>(i)]));
+    pre.push_back(num_json(pregrasp[static_cast<int>(i)]));
+    effort.push_back(kg.effort.size() > 0 ? num_json(kg.effort[static_cast<int>(i)]) : ordered_json(nullptr));
+  }
+  (*j)["joints"] = {{"names", names},
+                    {"grasp", at},
+                    {"pregrasp", pre},
+                    {"effort", effort},
+                    {"limiting_joint", kg.limiting_joint >= 0 ? ordered_json(k.joints[kg.limiting_joint].name)
+                                                              : ordered_json(nullptr)},
+                    {"effort_ratio", num_json(kg.effort_ratio)}};
+}
+
 ordered_json grasp_json(const PlannedGrasp& g, int rank, const MeshPlan& plan) {
   const GraspAssessment& a = g.assessment;
   ordered_json j;
@@ -188,8 +218,19 @@ ordered_json grasp_json(const PlannedGrasp& g, int rank, const MeshPlan& plan) {
   add_frames_json(g.frames, &j);
   j["scale"] = num_json(g.forces.scale);
   ordered_json contacts = ordered_json::array();
-  for (int i = 0; i < g.n; ++i) contacts.push_back(contact_json(g, i, plan.settings.sampler.mu));
+  const KinematicHand* k = plan.hand.kinematic.get();
+  for (int i = 0; i < g.n; ++i) {
+    ordered_json c = contact_json(g, i, plan.settings.sampler.mu);
+    if (k != nullptr && g.kinematic.valid) {
+      const KinematicFinger& f = k->fingers[g.kinematic.finger[i]];
+      c["finger"] = f.name;
+      c["link"] = k->links[f.tip_link].name;
+      c["force_limit"] = num_json(g.kinematic.force_limit[i]);
+    }
+    contacts.push_back(c);
+  }
   j["contacts"] = contacts;
+  if (k != nullptr && g.kinematic.valid) add_kinematic_json(g, *k, &j);
   return j;
 }
 

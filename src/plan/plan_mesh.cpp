@@ -187,19 +187,19 @@ PlanLoad object_load(const PlanRequest& req, const MeshInfo& info) {
 struct SearchTrees {
   std::unique_ptr<Surface> surface;
   std::unique_ptr<Reachability> reach;
+  std::unique_ptr<HandCollision> collision;  ///< kinematic hands: FCL's BVH of the object
 };
 SearchTrees build_trees(const TriangleMesh& mesh, const HandModel& hand) {
   SearchTrees trees;
   trees.surface = std::make_unique<Surface>(mesh);
   trees.reach = std::make_unique<Reachability>(*trees.surface, hand);
+  if (hand.kinematic) trees.collision = std::make_unique<HandCollision>(mesh, *hand.kinematic);
   return trees;
 }
 
 }  // namespace
 
-HandModel default_hand(int fingers) {
-  return hand_preset(fingers == 2 ? "parallel-jaw" : "three-finger");
-}
+HandModel default_hand(int) { return hand_preset("fingertips"); }
 
 double units_to_metres(const std::string& units) {
   if (units == "m") return 1.0;
@@ -284,7 +284,7 @@ MeshPlan plan_mesh(const PlanRequest& req, const LoadedMesh& loaded) {
   plan.seconds.surface = seconds_since(t);
 
   plan.result = plan_grasps(*trees.surface, *trees.reach, plan.load.wrench,
-                            plan.mesh.center_of_mass_O, plan.settings);
+                            plan.mesh.center_of_mass_O, plan.settings, trees.collision.get());
   plan.seconds.total = loaded.seconds + seconds_since(t_start);
   return plan;
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 
@@ -11,6 +12,7 @@
 #include "grasp/common/geometry.hpp"
 #include "grasp/common/parallel.hpp"
 #include "grasp/common/timing.hpp"
+#include "plan/kinematic_reach.hpp"
 
 namespace grasp {
 namespace {
@@ -113,6 +115,8 @@ struct EvaluationContext {
   SolveOptions solve;     ///< options.solve without the residual (never reported)
   double load_magnitude;  ///< [N], see plan_grasps
   double torque_length;   ///< [m], half the bounding-box diagonal
+  const KinematicHand* kinematic;  ///< the hand's kinematics, or null for the capsule model
+  const HandCollision* collision;  ///< its links against the object (kinematic hands)
 };
 
 // The heuristic's geometric terms when the paper's solver found nothing (a soft
@@ -142,8 +146,18 @@ Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext&
     g.fingers[i].normal_O = set.points[i].normal_O;
     g.fingers[i].approach_O = set.points[i].normal_O;
   }
+  if (ctx.kinematic != nullptr && n == 2 && !snap_jaw_contacts(*ctx.kinematic, ctx.surface, &g)) {
+    ev.rejection = Rejection::kUnreachable;
+    ev.t_reach = seconds_since(t);
+    return ev;
+  }
   g.pose = hand_pose(g.fingers.data(), n, ctx.p_Ocom, ctx.load);
-  ev.rejection = ctx.reach.check(g.fingers.data(), n, g.pose.R_OH.col(2));
+  if (ctx.kinematic != nullptr) {
+    const GraspFrames guess = grasp_frames(g.pose, g.fingers.data(), n, ctx.reach.hand(), ctx.load);
+    ev.rejection = reach_contacts(*ctx.kinematic, guess.tcp, &g);
+  } else {
+    ev.rejection = ctx.reach.check(g.fingers.data(), n, g.pose.R_OH.col(2));
+  }
   ev.t_reach = seconds_since(t);
   if (ev.rejection != Rejection::kNone) return ev;
   t = Clock::now();
@@ -192,6 +206,11 @@ void refine(const EvaluationContext& ctx, Evaluation* ev) {
   a.mu = options.sampler.mu;
   a.safety_factor = options.safety_factor;
   a.max_finger_force = hand.max_finger_force;
+  if (ctx.kinematic != nullptr) {
+    add_force_limits(*ctx.kinematic, &g);
+    a.max_finger_force = *std::min_element(g.kinematic.force_limit.begin(),
+                                           g.kinematic.force_limit.begin() + g.n);
+  }
   a.contact_radius = hand.contact_radius;
   a.lp_pyramid_sides = options.lp_pyramid_sides;
   a.quality_pyramid_sides = options.quality_pyramid_sides;
@@ -200,6 +219,11 @@ void refine(const EvaluationContext& ctx, Evaluation* ev) {
   Refinement r = assess_grasp(contacts.data(), g.n, ctx.load, ctx.p_Ocom, a);
   g.assessment = r.assessment;
   g.applied = std::move(r.applied);
+  if (ctx.kinematic != nullptr) {
+    // The joints must carry the whole force, tangential part included.
+    add_efforts(*ctx.kinematic, &g);
+    g.assessment.holds = g.assessment.holds && g.kinematic.effort_ratio <= 1.0 + 1e-9;
+  }
   if (ev->solved && g.applied.feasible && g.applied.max_normal_force > 0.0)
     g.suboptimality = g.forces.max_normal_force_actual() / g.applied.max_normal_force;
   ev->t_refine = seconds_since(t);
@@ -247,7 +271,8 @@ std::vector<size_t> shortlist(const EvaluationContext& ctx, std::vector<Evaluati
     parallel_for(end - begin, ctx.options.threads, [&](size_t k) {
       PlannedGrasp& g = ev[order[begin + k]].grasp;
       ev[order[begin + k]].rejection =
-          check_tips(ctx.surface, ctx.reach.hand(), g.fingers.data(), g.n);
+          ctx.kinematic != nullptr ? check_links(*ctx.kinematic, *ctx.collision, &g)
+                                   : check_tips(ctx.surface, ctx.reach.hand(), g.fingers.data(), g.n);
     });
     for (size_t k = begin; k < end && kept.size() < static_cast<size_t>(size); ++k) {
       if (ev[order[k]].rejection == Rejection::kNone)
@@ -312,8 +337,10 @@ void rank(const EvaluationContext& ctx, std::vector<Evaluation>& evals,
   const auto t = Clock::now();
   parallel_for(grasps.size(), ctx.options.threads, [&](size_t k) {
     add_diagnostics(ctx, &grasps[k]);
-    grasps[k].frames = grasp_frames(grasps[k].pose, grasps[k].fingers.data(), grasps[k].n,
-                                    ctx.reach.hand(), ctx.load);
+    grasps[k].frames = ctx.kinematic != nullptr
+                           ? kinematic_frames(*ctx.kinematic, grasps[k], ctx.load)
+                           : grasp_frames(grasps[k].pose, grasps[k].fingers.data(), grasps[k].n,
+                                          ctx.reach.hand(), ctx.load);
     add_epsilon(ctx, force_reference, &grasps[k]);
   });
   stats.seconds_refine += seconds_since(t);
@@ -323,7 +350,11 @@ void rank(const EvaluationContext& ctx, std::vector<Evaluation>& evals,
 }  // namespace
 
 PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
-                       const Vector3d& p_Ocom, const PlanOptions& options) {
+                       const Vector3d& p_Ocom, const PlanOptions& options,
+                       const HandCollision* collision) {
+  const KinematicHand* kinematic = reach.hand().kinematic.get();
+  if (kinematic != nullptr && collision == nullptr)
+    throw std::invalid_argument("plan_grasps: a kinematic hand needs its HandCollision");
   PlanResult result;
   PlanStats& stats = result.stats;
   const auto t0 = Clock::now();
@@ -348,7 +379,9 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
       options,
       solve,
       load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12),
-      std::max(0.5 * box.diagonal().norm(), 1e-12)};
+      std::max(0.5 * box.diagonal().norm(), 1e-12),
+      kinematic,
+      collision};
 
   std::vector<Evaluation> evals(candidates.size());
   stats.threads = std::max(1, parallel_for(candidates.size(), options.threads, [&](size_t c) {

@@ -39,7 +39,37 @@ void require_positive(double x, const std::string& source, const char* field, co
 
 }  // namespace
 
-std::vector<std::string> hand_preset_names() { return {"three-finger", "parallel-jaw"}; }
+std::vector<std::string> hand_preset_names() { return {"fingertips"}; }
+
+HandModel hand_model_of(std::shared_ptr<const KinematicHand> kin) {
+  HandModel h;
+  h.name = kin->name;
+  h.min_fingers = h.max_fingers = static_cast<int>(kin->fingers.size());
+  double radius = 1.0, limit = 1e6;
+  const Eigen::VectorXd q_mid = 0.5 * (kin->q_open + kin->q_closed);
+  std::vector<Eigen::Isometry3d> X_RL;
+  forward_kinematics(*kin, q_mid, &X_RL);
+  for (size_t f = 0; f < kin->fingers.size(); ++f) {
+    const FingertipGeometry& t = kin->fingers[f].tip;
+    radius = std::min(radius, t.kind == FingertipGeometry::Kind::kSphere ? t.radius
+                                                                         : 0.5 * t.pad_size.minCoeff());
+    const FingertipState s = fingertip_state(*kin, X_RL, static_cast<int>(f));
+    limit = std::min(limit, finger_force_limit(*kin, X_RL, static_cast<int>(f), -s.normal_R));
+  }
+  h.finger_radius = radius;
+  h.finger_length = 0.1;
+  h.aperture = kMaxHandLength;  // the kinematics decide what spans
+  h.clearance = std::min(kin->clearance, radius);
+  h.has_palm = false;
+  h.max_finger_force = limit;
+  h.contact_radius = std::min(kin->contact_radius, radius);
+  h.tcp_to_flange = std::max(1e-6, (kin->X_RT.translation() - kin->X_RF.translation()).norm());
+  h.pregrasp_distance = kin->pregrasp_distance;
+  h.retreat_distance = kin->retreat_distance;
+  h.pregrasp_opening_margin = kin->pregrasp_opening_margin;
+  h.kinematic = std::move(kin);
+  return h;
+}
 
 HandModel hand_preset(const std::string& name) {
   HandModel h;
@@ -47,8 +77,9 @@ HandModel hand_preset(const std::string& name) {
   h.clearance = 0.0005;
   h.has_palm = true;
   h.palm_thickness = 0.01;
-  if (name == "three-finger") {
-    // Fingertip hand; the palm sits above the finger bases (0.0085 + 0.08 < 0.105).
+  if (name == "fingertips") {
+    // The parametric fingertip model (not a robot); the palm sits above the finger
+    // bases (0.0085 + 0.08 < 0.105).
     h.min_fingers = 3;
     h.max_fingers = 5;
     h.finger_radius = 0.008;
@@ -59,18 +90,6 @@ HandModel hand_preset(const std::string& name) {
     h.max_finger_force = 40.0;
     h.contact_radius = 0.0;
     h.tcp_to_flange = 0.115;  // the palm's back face: 0.11 + 0.01 / 2
-  } else if (name == "parallel-jaw") {
-    // Two jaws; the palm sits above the jaw bases (0.0065 + 0.05 < 0.065).
-    h.min_fingers = 2;
-    h.max_fingers = 2;
-    h.finger_radius = 0.006;
-    h.finger_length = 0.05;
-    h.aperture = 0.085;
-    h.palm_radius = 0.03;
-    h.palm_offset = 0.07;
-    h.max_finger_force = 70.0;
-    h.contact_radius = 0.005;
-    h.tcp_to_flange = 0.075;  // the palm's back face: 0.07 + 0.01 / 2
   } else {
     throw std::invalid_argument("unknown hand preset '" + name +
                                 "'; the presets are: " + preset_list());
@@ -135,6 +154,18 @@ const char* to_string(Rejection r) {
       return "palm_hits_object";
     case Rejection::kTipCutsSurface:
       return "tip_cuts_surface";
+    case Rejection::kUnreachable:
+      return "unreachable";
+    case Rejection::kTipMisaligned:
+      return "tip_misaligned";
+    case Rejection::kLinkHitsObject:
+      return "link_hits_object";
+    case Rejection::kPregraspHitsObject:
+      return "pregrasp_hits_object";
+    case Rejection::kApproachHitsObject:
+      return "approach_hits_object";
+    case Rejection::kClosingHitsObject:
+      return "closing_hits_object";
   }
   return "unknown";
 }

@@ -19,7 +19,10 @@ HandModel parse_hand_json(const std::string& text, const std::string& source);
 /// The hand as pretty JSON text that parse_hand_json reads back to the same values.
 std::string hand_to_json(const HandModel& hand);
 
-/// A preset name, else the path of a JSON file (parse_hand_json with the path as
+/// The hand `grasp plan` uses without --hand: "parallel-jaw" for 2 fingers,
+/// "three-finger" for 3, "four-finger" for 4, "fingertips" for 5.
+std::string default_hand_name(int fingers);
+/// A preset name (the fingertip model "fingertips", or a shipped URDF hand), else the path of a JSON file (parse_hand_json with the path as
 /// source). @throws std::invalid_argument (an unknown name that is not a file gets a
 /// message listing the presets).
 HandModel load_hand(const std::string& name_or_path);

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "grasp/reach/hand.hpp"
+#include "grasp/reach/hand_collision.hpp"
 #include "grasp/sample/sampler.hpp"
 #include "grasp/score/assess.hpp"
 #include "grasp/score/heuristic.hpp"
@@ -79,6 +80,21 @@ struct GraspFrames {
   double pregrasp_opening{kNaN};
 };
 
+/// A kinematic hand's grasp (HandModel::kinematic): the palm pose and joint values
+/// that put each fingertip on its contact, and the joint efforts of the forces.
+struct KinematicGrasp {
+  bool valid{false};
+  Eigen::Isometry3d X_OR{Eigen::Isometry3d::Identity()};  ///< the URDF root link in O
+  Eigen::VectorXd q;           ///< per degree of freedom, at the grasp
+  Eigen::VectorXd q_pregrasp;  ///< per degree of freedom, opened
+  std::array<int, kMaxFingers> finger{};  ///< the hand finger on each contact
+  /// Each contact's normal-force limit from its finger's joint efforts [N].
+  std::array<double, kMaxFingers> force_limit{};
+  Eigen::VectorXd effort;  ///< per URDF joint at the forces to apply [N m or N]
+  int limiting_joint{-1};  ///< the joint nearest its effort limit
+  double effort_ratio{kNaN};  ///< |effort| / limit of that joint
+};
+
 struct PlannedGrasp {
   int candidate{-1};  ///< index in the candidate list (the tie-break of the ranking)
   Strategy strategy{Strategy::kRandom};
@@ -96,6 +112,7 @@ struct PlannedGrasp {
   double score{0.0};  ///< ranking_score: tier first, in [0, 1]
   HandPose pose;
   GraspFrames frames;  ///< set for the returned grasps
+  KinematicGrasp kinematic;  ///< kinematic hands only
 
   /// Whether force_to_apply is the refinement's optimum (else the paper's forces).
   bool applies_optimal() const { return applied.feasible; }
@@ -140,7 +157,10 @@ GraspFrames grasp_frames(const HandPose& pose, const FingerPlacement* fingers, i
 
 /// Plans grasps with reach.hand()'s finger-force limit and contact model. The
 /// result is the same for every thread count.
+/// A kinematic hand (reach.hand().kinematic) needs `collision`, its links against
+/// the object.
 PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
-                       const Eigen::Vector3d& p_Ocom, const PlanOptions& options);
+                       const Eigen::Vector3d& p_Ocom, const PlanOptions& options,
+                       const HandCollision* collision = nullptr);
 
 }  // namespace grasp

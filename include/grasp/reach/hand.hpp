@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "grasp/mesh/mesh.hpp"
+#include "grasp/reach/kinematic_hand.hpp"
 #include "grasp/surface/surface.hpp"
 
 namespace grasp {
@@ -67,7 +68,19 @@ struct HandModel {
   /// Two fingers: how much wider than the contacts' distance each jaw opens at the
   /// pre-grasp, per side [m], >= 0 (the opening is capped at the aperture).
   double pregrasp_opening_margin{0.01};
+  /// A real hand (a URDF and its grasp description, io/urdf_hand.hpp): planning
+  /// puts its fingertips on the contacts by inverse kinematics and checks every link
+  /// with FCL instead of the capsules above; the fields above are then derived from
+  /// it (hand_model_of). Null for the parametric fingertip model.
+  std::shared_ptr<const KinematicHand> kinematic;
 };
+
+/// The HandModel of a kinematic hand: one finger per URDF finger, the fingertip
+/// radius (sphere) or half the pad's smaller side as finger_radius, the TCP-flange
+/// distance, the description's clearance, distances and contact radius, and as
+/// max_finger_force the smallest fingertip normal force any finger can apply at
+/// the mid posture within its joints' efforts (planning uses each grasp's own).
+HandModel hand_model_of(std::shared_ptr<const KinematicHand> hand);
 
 /// The shipped presets (also in hands/NAME.json, same values):
 ///  - "three-finger": 3..5 fingers, r 0.008, length 0.08, aperture 0.15, palm
@@ -99,10 +112,21 @@ enum class Rejection {
   /// object elsewhere by more than 5% of the clearance: a concave spot too tight
   /// for the fingertip, which would touch somewhere else first.
   kTipCutsSurface,
+  /// Kinematic hands: no palm pose and posture within the joint limits puts every
+  /// fingertip on its contact.
+  kUnreachable,
+  /// A fingertip reaches its contact, but its pad or tip faces the surface more
+  /// than its max_angle off.
+  kTipMisaligned,
+  kLinkHitsObject,      ///< a link cuts into the object at the grasp posture
+  kPregraspHitsObject,  ///< a link meets the object at the pre-grasp posture
+  kApproachHitsObject,  ///< a link meets the object on the approach to the grasp
+  kClosingHitsObject,   ///< a link meets the object while the fingers close
 };
-inline constexpr int kRejectionCount = 6;
+inline constexpr int kRejectionCount = 12;
 /// "none", "out_of_span", "finger_hits_object", "fingers_collide", "palm_hits_object",
-/// "tip_cuts_surface".
+/// "tip_cuts_surface", "unreachable", "tip_misaligned", "link_hits_object",
+/// "pregrasp_hits_object", "approach_hits_object", "closing_hits_object".
 const char* to_string(Rejection r);
 
 /// One finger's placement, in the object frame.

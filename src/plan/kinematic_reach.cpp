@@ -1,0 +1,269 @@
+// The planner's steps for a kinematic hand: see kinematic_reach.hpp.
+
+#include "plan/kinematic_reach.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+
+namespace grasp {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+Isometry3d isometry(const HandPose& p) {
+  Isometry3d X = Isometry3d::Identity();
+  X.linear() = p.R_OH;
+  X.translation() = p.p_OH;
+  return X;
+}
+
+HandPose pose_of(const Isometry3d& X) {
+  HandPose p;
+  p.p_OH = X.translation();
+  p.R_OH = X.linear();
+  p.q_OH = Eigen::Quaterniond(p.R_OH).normalized();
+  if (p.q_OH.w() < 0) p.q_OH.coeffs() *= -1.0;
+  return p;
+}
+
+// Indices 0..n-1 sorted by angle.
+std::vector<int> by_angle(const std::vector<double>& angle) {
+  std::vector<int> order(angle.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return angle[a] < angle[b]; });
+  return order;
+}
+
+// The finger-to-contact assignments to try: the fingers' cyclic order around the
+// TCP's z matched to the contacts', every rotation, both directions.
+std::vector<std::vector<int>> assignments(const std::vector<double>& finger_angle,
+                                          const std::vector<double>& contact_angle) {
+  const int n = static_cast<int>(contact_angle.size());
+  const std::vector<int> fo = by_angle(finger_angle), co = by_angle(contact_angle);
+  std::vector<std::vector<int>> out;
+  for (int direction : {1, -1})
+    for (int shift = 0; shift < n; ++shift) {
+      std::vector<int> a(n);
+      for (int k = 0; k < n; ++k) a[co[k]] = fo[((direction * k + shift) % n + n) % n];
+      if (std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+    }
+  return out;
+}
+
+// The roll about the TCP's z that brings the fingers' angles onto the contacts'.
+double roll_for(const std::vector<int>& a, const std::vector<double>& finger_angle,
+                const std::vector<double>& contact_angle) {
+  double s = 0, c = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const double d = contact_angle[k] - finger_angle[a[k]];
+    s += std::sin(d);
+    c += std::cos(d);
+  }
+  return std::atan2(s, c);
+}
+
+bool tips_face_surface(const KinematicHand& hand, const PlannedGrasp& g, const std::vector<int>& a,
+                       const HandIkResult& ik) {
+  std::vector<Isometry3d> X_RL;
+  forward_kinematics(hand, ik.q, &X_RL);
+  for (int k = 0; k < g.n; ++k) {
+    const FingertipState s = fingertip_state(hand, X_RL, a[k]);
+    const Vector3d facing = ik.X_OR.linear() * s.normal_R;
+    const double c = -facing.dot(g.fingers[k].normal_O.normalized());
+    if (!(c >= std::cos(hand.fingers[a[k]].tip.max_angle))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool snap_jaw_contacts(const KinematicHand& hand, const Surface& surface, PlannedGrasp* g) {
+  for (const KinematicFinger& f : hand.fingers)
+    if (f.tip.kind != FingertipGeometry::Kind::kPad) return true;
+  const Vector3d n0 = g->fingers[0].normal_O.normalized();
+  const std::optional<SurfacePoint> hit = surface.cast_ray(g->fingers[0].p_OC, -n0, 1e-4);
+  if (!hit) return false;
+  g->fingers[1].p_OC = hit->p_OS;
+  g->fingers[1].normal_O = hit->normal_O;
+  g->fingers[1].approach_O = hit->normal_O;
+  return true;
+}
+
+Rejection reach_contacts(const KinematicHand& hand, const HandPose& tcp_guess, PlannedGrasp* g) {
+  const int n = g->n;
+  if (n != static_cast<int>(hand.fingers.size())) return Rejection::kUnreachable;
+  const Isometry3d X_OT = isometry(tcp_guess);
+  const VectorXd q_mid = 0.5 * (hand.q_open + hand.q_closed);
+  std::vector<Isometry3d> X_RL;
+  forward_kinematics(hand, q_mid, &X_RL);
+  std::vector<double> finger_angle(n), contact_angle(n);
+  for (int f = 0; f < n; ++f) {
+    const Vector3d p_T = hand.X_RT.inverse() * fingertip_state(hand, X_RL, f).p_R;
+    finger_angle[f] = std::atan2(p_T.y(), p_T.x());
+  }
+  for (int k = 0; k < n; ++k) {
+    const Vector3d p_T = X_OT.inverse() * g->fingers[k].p_OC;
+    contact_angle[k] = std::atan2(p_T.y(), p_T.x());
+  }
+  bool misaligned = false;
+  for (const std::vector<int>& a : assignments(finger_angle, contact_angle)) {
+    const Isometry3d X_OT_rolled =
+        X_OT * Eigen::AngleAxisd(roll_for(a, finger_angle, contact_angle), Vector3d::UnitZ());
+    std::array<Vector3d, kMaxFingers> targets;
+    for (int k = 0; k < n; ++k)
+      targets[k] = fingertip_target(hand, a[k], g->fingers[k].p_OC, g->fingers[k].normal_O);
+    const HandIkResult ik = solve_hand_ik(hand, targets.data(), a.data(), n,
+                                          X_OT_rolled * hand.X_RT.inverse(), q_mid);
+    if (!ik.converged) continue;
+    if (!tips_face_surface(hand, *g, a, ik)) {
+      misaligned = true;
+      continue;
+    }
+    KinematicGrasp& kg = g->kinematic;
+    kg.valid = true;
+    kg.X_OR = ik.X_OR;
+    kg.q = ik.q;
+    for (int k = 0; k < n; ++k) kg.finger[k] = a[k];
+    return Rejection::kNone;
+  }
+  return misaligned ? Rejection::kTipMisaligned : Rejection::kUnreachable;
+}
+
+namespace {
+
+// Opens the grasp posture towards the open one until every fingertip is `margin`
+// away from where it grasps (or the hand is fully open).
+VectorXd pregrasp_posture(const KinematicHand& hand, const VectorXd& q) {
+  std::vector<Isometry3d> X_grasp, X_open;
+  forward_kinematics(hand, q, &X_grasp);
+  VectorXd q_pre = hand.q_open;
+  for (double s : {0.25, 0.5, 0.75}) {
+    const VectorXd candidate = q + s * (hand.q_open - q);
+    forward_kinematics(hand, candidate, &X_open);
+    bool far = true;
+    for (size_t f = 0; f < hand.fingers.size(); ++f) {
+      const Vector3d& c = hand.fingers[f].tip.center_L;
+      far = far && (X_open[hand.fingers[f].tip_link] * c - X_grasp[hand.fingers[f].tip_link] * c)
+                           .norm() >= hand.pregrasp_opening_margin;
+    }
+    if (far) {
+      q_pre = candidate;
+      break;
+    }
+  }
+  return q_pre;
+}
+
+Rejection rejection_of(HandHit hit) {
+  switch (hit) {
+    case HandHit::kNone:
+      return Rejection::kNone;
+    case HandHit::kGrasp:
+      return Rejection::kLinkHitsObject;
+    case HandHit::kPregrasp:
+      return Rejection::kPregraspHitsObject;
+    case HandHit::kApproach:
+      return Rejection::kApproachHitsObject;
+    case HandHit::kClosing:
+      return Rejection::kClosingHitsObject;
+    case HandHit::kFingers:
+      return Rejection::kFingersCollide;
+  }
+  return Rejection::kLinkHitsObject;
+}
+
+}  // namespace
+
+Rejection check_links(const KinematicHand& hand, const HandCollision& collision, PlannedGrasp* g) {
+  KinematicGrasp& kg = g->kinematic;
+  kg.q_pregrasp = pregrasp_posture(hand, kg.q);
+  double step = 0.005;  // [m], and never longer than a fingertip's radius
+  for (const KinematicFinger& f : hand.fingers)
+    step = std::min(step, f.tip.kind == FingertipGeometry::Kind::kSphere ? f.tip.radius
+                                                                         : 0.5 * f.tip.pad_size.minCoeff());
+  // Two fingertips leave the hand free to turn about the line through the
+  // contacts: try the turns nearest the planned approach first, in 30-degree steps.
+  const int turns = g->n == 2 ? 12 : 1;
+  const Vector3d c = 0.5 * (g->fingers[0].p_OC + g->fingers[1].p_OC);
+  const Vector3d axis = (g->fingers[1].p_OC - g->fingers[0].p_OC).normalized();
+  Rejection first = Rejection::kNone;
+  for (int t = 0; t < turns; ++t) {
+    const double angle = (t % 2 == 1 ? 1 : -1) * ((t + 1) / 2) * kPi / 6;
+    Isometry3d X_OR = kg.X_OR;
+    if (t > 0) {
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+      X_OR.linear() = R * kg.X_OR.linear();
+      X_OR.translation() = c + R * (kg.X_OR.translation() - c);
+    }
+    const Vector3d approach_O = (X_OR * hand.X_RT).linear().col(2);
+    const Rejection r = rejection_of(
+        collision.check_grasp({X_OR, kg.q}, kg.q_pregrasp, approach_O, hand.pregrasp_distance, step));
+    if (r == Rejection::kNone) {
+      kg.X_OR = X_OR;
+      return r;
+    }
+    if (t == 0) first = r;
+  }
+  return first;
+}
+
+void add_force_limits(const KinematicHand& hand, PlannedGrasp* g) {
+  KinematicGrasp& kg = g->kinematic;
+  std::vector<Isometry3d> X_RL;
+  forward_kinematics(hand, kg.q, &X_RL);
+  const Eigen::Matrix3d R_RO = kg.X_OR.linear().transpose();
+  for (int k = 0; k < g->n; ++k)
+    kg.force_limit[k] =
+        finger_force_limit(hand, X_RL, kg.finger[k], R_RO * -g->fingers[k].normal_O.normalized());
+}
+
+void add_efforts(const KinematicHand& hand, PlannedGrasp* g) {
+  KinematicGrasp& kg = g->kinematic;
+  std::vector<Isometry3d> X_RL;
+  forward_kinematics(hand, kg.q, &X_RL);
+  const Eigen::Matrix3d R_RO = kg.X_OR.linear().transpose();
+  kg.effort = VectorXd::Zero(static_cast<int>(hand.joints.size()));
+  for (int k = 0; k < g->n; ++k)
+    add_finger_efforts(hand, X_RL, kg.finger[k], R_RO * g->force_to_apply(k), &kg.effort);
+  kg.limiting_joint = -1;
+  kg.effort_ratio = 0.0;
+  for (size_t j = 0; j < hand.joints.size(); ++j) {
+    const HandJoint& joint = hand.joints[j];
+    if (joint.dof < 0) continue;
+    const double ratio = std::abs(kg.effort[static_cast<int>(j)]) / joint.effort;
+    if (ratio > kg.effort_ratio || kg.limiting_joint < 0) {
+      kg.effort_ratio = ratio;
+      kg.limiting_joint = static_cast<int>(j);
+    }
+  }
+}
+
+GraspFrames kinematic_frames(const KinematicHand& hand, const PlannedGrasp& g, const Wrench& load) {
+  const KinematicGrasp& kg = g.kinematic;
+  GraspFrames f;
+  const Isometry3d X_OT = kg.X_OR * hand.X_RT, X_OF = kg.X_OR * hand.X_RF;
+  f.tcp = pose_of(X_OT);
+  f.flange = pose_of(X_OF);
+  f.approach_O = X_OT.linear().col(2);
+  f.pregrasp_distance = hand.pregrasp_distance;
+  f.pregrasp_tcp_O = f.tcp.p_OH - hand.pregrasp_distance * f.approach_O;
+  f.pregrasp_flange_O = f.flange.p_OH - hand.pregrasp_distance * f.approach_O;
+  f.retreat_distance = hand.retreat_distance;
+  const double force = load.force_O.norm();
+  f.retreat_direction_O = force > 0.0 ? Vector3d(load.force_O / force) : Vector3d(-f.approach_O);
+  if (g.n == 2) {
+    f.opening = (g.fingers[1].p_OC - g.fingers[0].p_OC).norm();
+    std::vector<Isometry3d> X_pre;
+    forward_kinematics(hand, kg.q_pregrasp, &X_pre);
+    const Vector3d a = X_pre[hand.fingers[0].tip_link] * hand.fingers[0].tip.center_L;
+    const Vector3d b = X_pre[hand.fingers[1].tip_link] * hand.fingers[1].tip.center_L;
+    f.pregrasp_opening = (a - b).norm();
+  }
+  return f;
+}
+
+}  // namespace grasp

@@ -1,0 +1,36 @@
+#pragma once
+// The planner's steps for a kinematic hand (HandModel::kinematic): inverse
+// kinematics onto a candidate's contacts, the pre-grasp posture, the FCL checks,
+// the per-finger force limits and joint efforts, and the frames a robot needs.
+
+#include "grasp/plan/planner.hpp"
+
+namespace grasp {
+
+/// Two flat pads close along one line, so they lie flat only on faces square to
+/// it: contact 1 becomes the first surface point the closing line along contact
+/// 0's normal meets, with its normal there. False when that line meets nothing.
+/// (Sphere fingertips keep the sampled contacts.)
+bool snap_jaw_contacts(const KinematicHand& hand, const Surface& surface, PlannedGrasp* g);
+
+/// Puts the hand's fingertips on g's contacts: tries the finger-to-contact
+/// assignments in the cyclic order of both around the approach (both directions),
+/// starting from the TCP on the contact centroid along `tcp_guess`, and keeps the
+/// first posture within the limits whose tips face their surface normals.
+/// kUnreachable or kTipMisaligned when there is none; fills g->kinematic.
+Rejection reach_contacts(const KinematicHand& hand, const HandPose& tcp_guess, PlannedGrasp* g);
+
+/// The pre-grasp posture (opened until every fingertip is pregrasp_opening_margin
+/// off its contact, or fully open) and the FCL checks of HandCollision::check_grasp.
+Rejection check_links(const KinematicHand& hand, const HandCollision& collision, PlannedGrasp* g);
+
+/// The normal-force limit of every contact from its finger's joints.
+void add_force_limits(const KinematicHand& hand, PlannedGrasp* g);
+
+/// The joint efforts of the forces to apply, and the joint nearest its limit.
+void add_efforts(const KinematicHand& hand, PlannedGrasp* g);
+
+/// The TCP and flange from the hand's posture (TCP z along the approach).
+GraspFrames kinematic_frames(const KinematicHand& hand, const PlannedGrasp& g, const Wrench& load);
+
+}  // namespace grasp
