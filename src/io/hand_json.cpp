@@ -209,7 +209,7 @@ std::string default_hand_name(int fingers) {
     case 4:
       return "four-finger";
     default:
-      return "fingertips";
+      return "fingertips";  // 5 fingers: no shipped hand has them
   }
 }
 

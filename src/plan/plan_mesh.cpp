@@ -199,7 +199,9 @@ SearchTrees build_trees(const TriangleMesh& mesh, const HandModel& hand) {
 
 }  // namespace
 
-HandModel default_hand(int) { return hand_preset("fingertips"); }
+HandModel default_hand(int fingers) {
+  return hand_preset(fingers == 2 ? "fingertips-2" : "fingertips");
+}
 
 double units_to_metres(const std::string& units) {
   if (units == "m") return 1.0;

@@ -39,7 +39,7 @@ void require_positive(double x, const std::string& source, const char* field, co
 
 }  // namespace
 
-std::vector<std::string> hand_preset_names() { return {"fingertips"}; }
+std::vector<std::string> hand_preset_names() { return {"fingertips", "fingertips-2"}; }
 
 HandModel hand_model_of(std::shared_ptr<const KinematicHand> kin) {
   HandModel h;
@@ -90,6 +90,19 @@ HandModel hand_preset(const std::string& name) {
     h.max_finger_force = 40.0;
     h.contact_radius = 0.0;
     h.tcp_to_flange = 0.115;  // the palm's back face: 0.11 + 0.01 / 2
+  } else if (name == "fingertips-2") {
+    // The parametric model with two soft pads; the palm sits above the jaw bases
+    // (0.0065 + 0.05 < 0.065).
+    h.min_fingers = 2;
+    h.max_fingers = 2;
+    h.finger_radius = 0.006;
+    h.finger_length = 0.05;
+    h.aperture = 0.085;
+    h.palm_radius = 0.03;
+    h.palm_offset = 0.07;
+    h.max_finger_force = 70.0;
+    h.contact_radius = 0.005;
+    h.tcp_to_flange = 0.075;  // the palm's back face: 0.07 + 0.01 / 2
   } else {
     throw std::invalid_argument("unknown hand preset '" + name +
                                 "'; the presets are: " + preset_list());

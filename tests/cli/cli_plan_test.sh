@@ -54,7 +54,7 @@ done
 # out, centred on the axis, normals concurrent, and the paper's forces. The paper's
 # grasp squeezes with 55 N, so the hand is made strong enough; the ranking uses the
 # posture heuristic alone within a tier.
-sed 's/"max_finger_force": 40/"max_finger_force": 200/' "$root/hands/three-finger.json" >"$tmp/strong.json"
+sed 's/"max_finger_force": 40/"max_finger_force": 200/' "$root/hands/fingertips.json" >"$tmp/strong.json"
 "$grasp" plan "$root/meshes/hex_nut.obj" --load "$root/examples/hex_nut_twist.json" --mu 0.25 \
   --safety 1 --weights concurrency=1,axis=1,friction=0,force=0,isotropy=0 --candidates 900 \
   --rank-weights posture=1,epsilon=0,force=0 --hand "$tmp/strong.json" >"$tmp/nut.json" 2>/dev/null
@@ -81,10 +81,10 @@ run "load file" 0 "" plan "$root/meshes/cylinder.obj" --load "$tmp/load.json" --
 run "units mm" 0 "" plan "$root/tests/data/mesh/box_mm.obj" --units mm --candidates 50
 "$py" -c "import json; d=json.load(open('$tmp/out')); assert abs(d['mesh']['bbox']['max'][0]-0.03)<1e-9, d['mesh']['bbox']" && ok || bad "--units mm: bbox not in metres"
 # A box 1000 times too big for the hand: nothing survives, exit 1, stats say why.
-run "nothing survives" 1 "50 out_of_span" plan "$root/meshes/box.obj" --scale 1000 --candidates 50
+run "nothing survives" 1 "50 out_of_span" plan "$root/meshes/box.obj" --hand fingertips --scale 1000 --candidates 50
 "$py" -c "import json; d=json.load(open('$tmp/out')); assert d['grasps'] == [] and d['stats']['why_none'] and d['stats']['rejected']['out_of_span'] == 50" && ok || bad "exit 1 without a reason"
 # Grasps that the hand is too weak for: returned, none holds, exit 1 and the reason.
-sed 's/"max_finger_force": 40/"max_finger_force": 0.01/' "$root/hands/three-finger.json" >"$tmp/weak.json"
+sed 's/"max_finger_force": 40/"max_finger_force": 0.01/' "$root/hands/fingertips.json" >"$tmp/weak.json"
 run "too weak to hold" 1 "above the hand's max_finger_force" plan "$root/meshes/box.obj" --candidates 100 --hand "$tmp/weak.json"
 "$py" -c "
 import json; d=json.load(open('$tmp/out')); g=d['grasps']
@@ -168,7 +168,7 @@ ls "$tmp" | grep -q '\.tmp\.' && bad "temporary file left behind" || ok
   ok || bad "--hand parallel-jaw alone: $(cat "$tmp/err")"
 run "jaw with three fingers" 2 "hand 'parallel-jaw' takes 2 to 2 fingers" plan "$root/meshes/box.obj" --hand parallel-jaw --fingers 3
 # A hand file with a typo, or nothing in it, is refused with the field named.
-sed 's/"finger_radius"/"finger_radus"/' "$root/hands/three-finger.json" >"$tmp/typo.json"
+sed 's/"finger_radius"/"finger_radus"/' "$root/hands/fingertips.json" >"$tmp/typo.json"
 run "hand typo" 2 "finger_radus: not a hand field; did you mean finger_radius?" plan "$root/meshes/box.obj" --hand "$tmp/typo.json"
 echo '{}' >"$tmp/empty_hand.json"
 run "empty hand" 2 "an empty hand file" plan "$root/meshes/box.obj" --hand "$tmp/empty_hand.json"

@@ -28,14 +28,15 @@ json.dump(d, sys.stdout, indent=1, sort_keys=False)
 print()'
 }
 
-run_plan() {  # dir file outname
-  (cd "$1" && "$grasp" plan "$2" --seed 7 --threads 1 --top 3) | strip_timings >"$actual/$3"
+run_plan() {  # dir file outname (exit 1, nothing holds, is an output too)
+  (cd "$1" && { "$grasp" plan "$2" --seed 7 --threads 1 --top 3 || [ $? -eq 1 ]; }) |
+    strip_timings >"$actual/$3"
 }
 
 for name in hex_nut sphere; do
   (cd "$src" && "$grasp" solve "examples/$name.json" --compare) | strip_timings >"$actual/solve_$name.json"
 done
-(cd "$src" && "$grasp" plan meshes/hex_nut.obj --load examples/hex_nut_twist.json --mu 0.25 \
+(cd "$src" && "$grasp" plan meshes/hex_nut.obj --hand fingertips --load examples/hex_nut_twist.json --mu 0.25 \
     --seed 7 --threads 1 --top 3) | strip_timings >"$actual/plan_hex_nut_twist.json"
 
 # A command's exit code, its stderr and (when it succeeds) its output.

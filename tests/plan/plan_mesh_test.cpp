@@ -46,17 +46,17 @@ TEST(PlanMesh, ReportsTheMeshTheLoadAndTheHand) {
   // The fingers hold the weight: minus mass times gravity, through the centre of mass.
   EXPECT_NEAR(p.load.wrench.force_O.z(), 9.81 * p.load.mass, 1e-12);
   EXPECT_EQ(p.load.wrench.p_OP, p.mesh.center_of_mass_O);
-  EXPECT_EQ(p.hand.name, "three-finger");
+  EXPECT_EQ(p.hand.name, "fingertips");
   EXPECT_TRUE(p.found());
   EXPECT_LE(p.result.grasps.size(), 5u);
   for (size_t i = 1; i < p.result.grasps.size(); ++i)
     EXPECT_GE(p.result.grasps[i - 1].score, p.result.grasps[i].score);
 }
 
-TEST(PlanMesh, TwoFingersDefaultToTheParallelJaw) {
+TEST(PlanMesh, TwoFingersDefaultToTheTwoFingerFingertipModel) {
   PlanRequest r = request("meshes/box.obj");
   r.plan.sampler.fingers = 2;
-  EXPECT_EQ(plan_mesh(r).hand.name, "parallel-jaw");
+  EXPECT_EQ(plan_mesh(r).hand.name, "fingertips-2");
 }
 
 TEST(PlanMesh, AGivenLoadReplacesTheWeight) {
@@ -91,7 +91,7 @@ TEST(PlanMesh, BadInputThrowsInputErrorsThatNameTheProblem) {
   EXPECT_THROW(plan_mesh(r), InputError);
   r = request("meshes/box.obj");
   r.plan.sampler.fingers = 2;
-  r.hand = hand_preset("three-finger");  // takes 3 to 5
+  r.hand = hand_preset("fingertips");  // takes 3 to 5
   try {
     plan_mesh(r);
     FAIL() << "a 3-5 finger hand planned 2 fingers";

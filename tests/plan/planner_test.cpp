@@ -44,7 +44,7 @@ PlanOptions options(int fingers, int candidates, int threads) {
 }
 
 TEST(Planner, SameSeedSameGraspsAtAnyThreadCount) {
-  World w(testing::make_prism(48, 0.03, 0.1), hand_preset("three-finger"));
+  World w(testing::make_prism(48, 0.03, 0.1), hand_preset("fingertips"));
   const Wrench load = weight_at(0.3, Vector3d::Zero());
   const PlanResult one =
       plan_grasps(*w.surface, *w.reach, load, Vector3d::Zero(), options(3, 400, 1));
@@ -67,7 +67,7 @@ TEST(Planner, SameSeedSameGraspsAtAnyThreadCount) {
 }
 
 TEST(Planner, ContactsLieOnTheSurfaceAndFingersClearTheObject) {
-  World w(testing::make_prism(32, 0.035, 0.09), hand_preset("three-finger"));
+  World w(testing::make_prism(32, 0.035, 0.09), hand_preset("fingertips"));
   const PlanResult r = plan_grasps(*w.surface, *w.reach, weight_at(0.4, Vector3d::Zero()),
                                    Vector3d::Zero(), options(3, 600, 2));
   ASSERT_GT(r.grasps.size(), 5u);
@@ -94,7 +94,7 @@ TEST(Planner, ContactsLieOnTheSurfaceAndFingersClearTheObject) {
 }
 
 TEST(Planner, SymmetricStrategyBeatsTheRandomBaseline) {
-  World w(testing::make_prism(48, 0.03, 0.1), hand_preset("three-finger"));
+  World w(testing::make_prism(48, 0.03, 0.1), hand_preset("fingertips"));
   const Wrench load = weight_at(0.3, Vector3d::Zero());
   PlanOptions random_only = options(3, 300, 2), symmetric_only = options(3, 300, 2);
   random_only.sampler.strategies = {Strategy::kRandom};
@@ -111,7 +111,7 @@ TEST(Planner, SymmetricStrategyBeatsTheRandomBaseline) {
 }
 
 TEST(Planner, TwoFingersUseLinesThatCarryTheLoad) {
-  World w(testing::make_prism(48, 0.025, 0.08), hand_preset("parallel-jaw"));
+  World w(testing::make_prism(48, 0.025, 0.08), hand_preset("fingertips-2"));
   PlanOptions o = options(2, 300, 2);
   const PlanResult r =
       plan_grasps(*w.surface, *w.reach, weight_at(0.2, Vector3d::Zero()), Vector3d::Zero(), o);
@@ -128,7 +128,7 @@ TEST(Planner, TwoFingersUseLinesThatCarryTheLoad) {
 TEST(Planner, HexNutUnderATwistGivesThePapersGrasp) {
   // NOTES.md: the contacts sit 25 mm from the centre at the flats' centres, so the
   // flats are 25 mm out (the apothem) and the corners 25 / cos(30 deg) mm.
-  HandModel strong = hand_preset("three-finger");
+  HandModel strong = hand_preset("fingertips");
   strong.max_finger_force = 200.0;  // the paper's grasp squeezes with 55 N
   World w(testing::make_prism(6, 0.025 / std::cos(kPi / 6), 0.01), strong);
   Wrench twist;
@@ -207,7 +207,7 @@ void expect_tiers_and_forces(const PlanResult& r, const PlanOptions& o, const Ha
 }
 
 TEST(Planner, HoldingGraspsComeFirstWithForcesInsideTheCones) {
-  World w(testing::make_prism(32, 0.035, 0.09), hand_preset("three-finger"));
+  World w(testing::make_prism(32, 0.035, 0.09), hand_preset("fingertips"));
   const PlanOptions o = options(3, 600, 2);
   const PlanResult r =
       plan_grasps(*w.surface, *w.reach, weight_at(0.4, Vector3d::Zero()), Vector3d::Zero(), o);
@@ -217,7 +217,7 @@ TEST(Planner, HoldingGraspsComeFirstWithForcesInsideTheCones) {
 }
 
 TEST(Planner, AWeakHandHoldsNothingAndSaysSoInTheAssessment) {
-  HandModel weak = hand_preset("three-finger");
+  HandModel weak = hand_preset("fingertips");
   weak.max_finger_force = 0.05;  // 5 g of squeeze for a 400 g object
   World w(testing::make_prism(32, 0.035, 0.09), weak);
   const PlanOptions o = options(3, 300, 2);
@@ -238,9 +238,9 @@ TEST(Planner, SoftPadsLetAPinchResistTheMomentAboutItsLine) {
   Wrench load = weight_at(0.2, com);
   // A twist with a component along every pinch line a box face pair gives.
   load.couple_O = Vector3d(0.003, 0.003, 0.003);
-  HandModel hard = hand_preset("parallel-jaw");
+  HandModel hard = hand_preset("fingertips-2");
   hard.contact_radius = 0.0;
-  HandModel soft = hand_preset("parallel-jaw");
+  HandModel soft = hand_preset("fingertips-2");
   soft.contact_radius = 0.008 * 0.75;
   PlanOptions o = options(2, 400, 2);
   o.sampler.strategies = {Strategy::kRandom};  // antipodal lines carry no moment about them
@@ -303,11 +303,11 @@ void expect_frames(const PlanResult& r, const HandModel& hand, const Surface& su
 }
 
 TEST(Planner, EveryReturnedGraspHasATcpFlangePregraspAndRetreat) {
-  World three(testing::centered_box(Vector3d(0.06, 0.05, 0.08)), hand_preset("three-finger"));
+  World three(testing::centered_box(Vector3d(0.06, 0.05, 0.08)), hand_preset("fingertips"));
   const PlanResult r3 = plan_grasps(*three.surface, *three.reach, weight_at(0.3, Vector3d::Zero()),
                                     Vector3d::Zero(), options(3, 300, 2));
   expect_frames(r3, three.hand, *three.surface);
-  World jaw(testing::make_prism(48, 0.025, 0.08), hand_preset("parallel-jaw"));
+  World jaw(testing::make_prism(48, 0.025, 0.08), hand_preset("fingertips-2"));
   const PlanResult r2 = plan_grasps(*jaw.surface, *jaw.reach, weight_at(0.2, Vector3d::Zero()),
                                     Vector3d::Zero(), options(2, 300, 2));
   expect_frames(r2, jaw.hand, *jaw.surface);

@@ -25,8 +25,8 @@ def test_the_module_under_test_is_the_build_tree(root):
 @pytest.mark.parametrize("args,kwargs", [
     (["--seed", 7, "--top", 5], dict(seed=7, top=5)),
     (["--fingers", 2, "--seed", 3, "--candidates", 400], dict(fingers=2, seed=3, candidates=400)),
-    (["--fingers", 4, "--mu", 0.7, "--hand", "three-finger", "--threads", 2],
-     dict(fingers=4, mu=0.7, hand="three-finger", threads=2)),
+    (["--fingers", 4, "--mu", 0.7, "--hand", "fingertips", "--threads", 2],
+     dict(fingers=4, mu=0.7, hand="fingertips", threads=2)),
     (["--mass", 0.3, "--gravity", "0,-9.81,0", "--strategies", "symmetric,random",
       "--weights", "concurrency=1", "--method", "II"],
      dict(mass=0.3, gravity=[0, -9.81, 0], strategies=["symmetric", "random"],
@@ -96,7 +96,7 @@ def test_a_load_and_a_hand_as_python_objects(root, tmp_path, run_cli):
     load = {"force": [0, 0, 2.0], "point": [0, 0, 0.01], "couple": [0, 0, 0.01]}
     load_file = tmp_path / "load.json"
     load_file.write_text(json.dumps(load))
-    hand = json.loads((root / "hands" / "three-finger.json").read_text())
+    hand = json.loads((root / "hands" / "fingertips.json").read_text())
     hand["max_finger_force"] = 7.5
     hand_file = tmp_path / "hand.json"
     hand_file.write_text(json.dumps(hand))

@@ -40,7 +40,7 @@ void expect_same_hand(const HandModel& a, const HandModel& b, const std::string&
 }
 
 TEST(HandPresets, HaveTheDocumentedValues) {
-  const HandModel t = hand_preset("three-finger");
+  const HandModel t = hand_preset("fingertips");
   EXPECT_EQ(t.min_fingers, 3);
   EXPECT_EQ(t.max_fingers, 5);
   EXPECT_EQ(t.finger_radius, 0.008);
@@ -52,7 +52,7 @@ TEST(HandPresets, HaveTheDocumentedValues) {
   EXPECT_EQ(t.palm_offset, 0.11);
   EXPECT_EQ(t.max_finger_force, 40.0);
   EXPECT_EQ(t.contact_radius, 0.0);
-  const HandModel p = hand_preset("parallel-jaw");
+  const HandModel p = hand_preset("fingertips-2");
   EXPECT_EQ(p.min_fingers, 2);
   EXPECT_EQ(p.max_fingers, 2);
   EXPECT_EQ(p.finger_radius, 0.006);
@@ -81,7 +81,7 @@ TEST(HandPresets, HaveTheDocumentedValues) {
     EXPECT_GT(h.palm_offset - h.palm_thickness / 2, h.finger_radius + h.clearance + h.finger_length)
         << n;
   }
-  EXPECT_THROW(hand_preset("four-finger"), std::invalid_argument);
+  EXPECT_THROW(hand_preset("four-finger"), std::invalid_argument);  // a URDF hand: load_hand
 }
 
 TEST(HandJson, PresetsRoundTripThroughTheFilesInHands) {
@@ -98,7 +98,8 @@ TEST(HandJson, PresetsRoundTripThroughTheFilesInHands) {
   // And every file there is a preset of its stem's name.
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() != ".json") continue;
+    // Fingertip-model files; URDF hands have NAME.urdf and NAME.grasp.json.
+    if (e.path().extension() != ".json" || e.path().stem().extension() == ".grasp") continue;
     ++files;
     const std::string stem = e.path().stem().string();
     HandModel preset;
@@ -192,7 +193,11 @@ TEST(HandJson, InvalidFieldsAreNamed) {
 }
 
 TEST(HandJson, LoadHandTakesPresetNamesAndFilePaths) {
-  expect_same_hand(load_hand("parallel-jaw"), hand_preset("parallel-jaw"), "by name");
+  expect_same_hand(load_hand("fingertips-2"), hand_preset("fingertips-2"), "by name");
+  const HandModel jaw = load_hand("parallel-jaw");  // the URDF hand
+  ASSERT_TRUE(jaw.kinematic);
+  EXPECT_EQ(jaw.min_fingers, 2);
+  EXPECT_EQ(jaw.kinematic->urdf_path, "hands/parallel-jaw.urdf");
   const std::filesystem::path file = std::filesystem::temp_directory_path() /
                                      ("hand_test_" + std::to_string(::getpid()) + ".json");
   {

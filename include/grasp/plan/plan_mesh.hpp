@@ -30,7 +30,7 @@ struct PlanRequest {
   std::optional<Eigen::Vector3d> com_O;        ///< [m]; else the solid's (open: filled)
   std::optional<Wrench> load;                  ///< replaces the weight when set
   std::string load_source;                     ///< file the load came from, for the output
-  /// The hand; unset: the "parallel-jaw" preset for 2 fingers, else "three-finger".
+  /// The hand; unset: default_hand (the parametric fingertip model).
   /// (io/hand_json.hpp's load_hand reads a preset name or a hand file.)
   std::optional<HandModel> hand;
   PlanOptions plan;
@@ -139,8 +139,9 @@ MeshPlan plan_mesh(const PlanRequest& request, const LoadedMesh& mesh);
 ///   (only hashing throws FileError so far).
 MeshPlan plan_mesh(const PlanRequest& request);
 
-/// The hand used when PlanRequest::hand is unset: "parallel-jaw" for 2 fingers,
-/// else "three-finger".
+/// The hand used when PlanRequest::hand is unset: the parametric fingertip model,
+/// "fingertips-2" for 2 fingers, else "fingertips". (The CLI and Python default to
+/// the URDF hands instead: io/hand_json.hpp's default_hand_name.)
 HandModel default_hand(int fingers);
 
 /// Metres per unit for "m", "cm", "mm", "in". @throws std::invalid_argument.
