@@ -74,7 +74,7 @@ grep -q "feasible; interaction scale" "$tmp/tty" && grep -q "contact  force N  n
 
 # --- batch: --quiet leaves stderr empty when nothing fails; the records keep the warnings.
 mkdir -p "$tmp/set" && cp "$tmp/tet.obj" "$root/meshes/box.obj" "$tmp/set/"
-"$grasp" batch "$tmp/set" -o "$tmp/b.jsonl" --candidates 100 --quiet 2>"$tmp/err" >/dev/null
+"$grasp" batch "$tmp/set" -o "$tmp/b.jsonl" --hand fingertips --candidates 100 --quiet 2>"$tmp/err" >/dev/null
 [ ! -s "$tmp/err" ] && ok || bad "batch --quiet printed: $(cat "$tmp/err")"
 grep -q "Unable to locate material file" "$tmp/b.jsonl" && ok || bad "the record lost its material warning"
 "$grasp" batch "$tmp/set" -o "$tmp/b2.jsonl" --candidates 100 --progress none 2>"$tmp/err" >/dev/null

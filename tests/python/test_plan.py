@@ -24,7 +24,8 @@ def test_the_module_under_test_is_the_build_tree(root):
 
 @pytest.mark.parametrize("args,kwargs", [
     (["--seed", 7, "--top", 5], dict(seed=7, top=5)),
-    (["--fingers", 2, "--seed", 3, "--candidates", 400], dict(fingers=2, seed=3, candidates=400)),
+    (["--fingers", 2, "--seed", 3, "--candidates", 400, "--hand", "fingertips-2"],
+     dict(fingers=2, seed=3, candidates=400, hand="fingertips-2")),
     (["--fingers", 4, "--mu", 0.7, "--hand", "fingertips", "--threads", 2],
      dict(fingers=4, mu=0.7, hand="fingertips", threads=2)),
     (["--mass", 0.3, "--gravity", "0,-9.81,0", "--strategies", "symmetric,random",
