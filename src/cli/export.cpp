@@ -29,7 +29,15 @@ void add_moveit_options(CLI::App* cmd, MoveItOptions* o) {
                   "MoveIt: the frame_id of the poses and directions (the object's frame)")
       ->capture_default_str();
   cmd->add_option("--opening-joint", o->opening_joint,
-                  "MoveIt: the joint the two-finger postures set to the jaw opening [m]")
+                  "MoveIt, fingertip model only: the joint the two-finger postures set to the jaw "
+                  "opening [m] (URDF hands use their own joints)")
+      ->capture_default_str();
+  cmd->add_option("--ros", o->ros, "MoveIt: the message layout, ROS 1 or ROS 2 (durations)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd->add_option("--posture-time", o->posture_time,
+                  "MoveIt: time_from_start of the postures [s]")
+      ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
 }
 

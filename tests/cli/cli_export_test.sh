@@ -15,10 +15,10 @@ ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 py=/usr/bin/python3
 
-for case in "box.obj 2" "mug.obj 3"; do
+for case in "box.obj 2 parallel-jaw" "mug.obj 3 three-finger" "box.obj 2 fingertips-2" "mug.obj 3 fingertips"; do
   set -- $case
-  mesh=$1 fingers=$2
-  "$grasp" plan "$root/meshes/$mesh" --fingers "$fingers" --top 4 --seed 5 -o "$tmp/plan.json" \
+  mesh=$1 fingers=$2 hand=$3
+  "$grasp" plan "$root/meshes/$mesh" --fingers "$fingers" --hand "$hand" --top 4 --seed 5 -o "$tmp/plan.json" \
     --moveit "$tmp/plan.yaml" --frame-id mug_link --opening-joint jaw 2>"$tmp/err"
   [ $? = 0 ] || { bad "$mesh: plan --moveit failed: $(head -c 300 "$tmp/err")"; continue; }
   "$grasp" export "$tmp/plan.json" -o "$tmp/export.yaml" --frame-id mug_link --opening-joint jaw \
@@ -45,8 +45,19 @@ for k, (m, g) in enumerate(zip(grasps, plan["grasps"])):
     assert r["desired_distance"] == g["retreat"]["distance"]
     back = m["post_place_retreat"]["direction"]["vector"]
     assert close([-back[c] for c in "xyz"], g["approach"])
-    assert m["max_contact_force"] == plan["hand"]["max_finger_force"]
-    if n == 2:
+    largest = max(math.sqrt(sum(f * f for f in c["force"])) for c in g["contacts"])
+    assert math.isclose(m["max_contact_force"], largest, rel_tol=1e-15), "the largest planned force"
+    if "urdf" in plan["hand"]:
+        actuated = [j["name"] for j in plan["hand"]["urdf"]["joints"] if j["actuated"]]
+        value = dict(zip(g["joints"]["names"], g["joints"]["grasp"]))
+        before = dict(zip(g["joints"]["names"], g["joints"]["pregrasp"]))
+        effort = dict(zip(g["joints"]["names"], g["joints"]["effort"]))
+        for posture, values in (("grasp_posture", value), ("pre_grasp_posture", before)):
+            assert m[posture]["joint_names"] == actuated
+            assert m[posture]["points"][0]["positions"] == [values[a] for a in actuated]
+            assert m[posture]["points"][0]["time_from_start"] == {"sec": 0, "nanosec": 500000000}
+        assert m["grasp_posture"]["points"][0]["effort"] == [abs(effort[a]) for a in actuated]
+    elif n == 2:
         assert m["grasp_posture"]["joint_names"] == ["jaw"]
         assert math.isclose(m["grasp_posture"]["points"][0]["positions"][0], g["opening"], rel_tol=1e-15)
         assert math.isclose(m["pre_grasp_posture"]["points"][0]["positions"][0], g["pregrasp"]["opening"], rel_tol=1e-15)

@@ -16,6 +16,10 @@ struct MoveItOptions {
   std::string opening_joint{"grasp_opening"};
   /// min_distance of the approach and the retreat, as a share of their distance.
   double min_distance_fraction{0.5};
+  /// 1 or 2: the layout of durations (ROS 1 {secs, nsecs}, ROS 2 {sec, nanosec}).
+  int ros{2};
+  /// time_from_start of the postures' one trajectory point [s], >= 0.
+  double posture_time{0.5};
 };
 
 /// The grasps of a plan document (the JSON `grasp plan` writes), best first:
@@ -23,8 +27,11 @@ struct MoveItOptions {
 /// flange); pre_grasp_approach runs along the approach for pregrasp.distance;
 /// post_grasp_retreat along retreat.direction for retreat.distance;
 /// post_place_retreat back out along -approach for the same distance; the
-/// postures hold the pre-grasp and grasp jaw openings; grasp_quality is the score;
-/// max_contact_force the hand's max_finger_force.
+/// postures are, for a URDF hand, its actuated joints (mimic joints follow) at the
+/// pre-grasp and grasp, with the joint efforts of the planned forces in the grasp
+/// posture, and for the fingertip model the two-finger jaw opening (opening_joint)
+/// or nothing; grasp_quality is the score; max_contact_force the largest planned
+/// finger force [N].
 /// @throws InputError naming `source` for a document that is not a plan.
 std::string moveit_grasps_yaml(const std::string& plan_json, const std::string& source,
                                const MoveItOptions& options = {});
