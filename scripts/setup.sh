@@ -6,7 +6,8 @@
 # python3-matplotlib: examples/plot_forces.py;
 # liburdfdom-dev: kinematic hands are read from URDF;
 # python3-genpy, python3-genmsg and the ros-*-msgs: the MoveIt export is checked
-# with a real ROS 1 message client).
+# with a real ROS 1 message client; python3-scipy: the independent check of the
+# URDF hands' grasps).
 # Idempotent: packages already present are skipped, and nothing runs apt when
 # everything is there.
 set -euo pipefail
@@ -19,7 +20,7 @@ packages=(
   libjs-three chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-build python3-wheel
   python3-setuptools python3-pip python3-venv python3-matplotlib
-  python3-genpy python3-genmsg ros-std-msgs ros-geometry-msgs ros-trajectory-msgs
+  python3-genpy python3-genmsg ros-std-msgs ros-geometry-msgs ros-trajectory-msgs python3-scipy
 )
 
 missing=()
