@@ -173,5 +173,33 @@ run "hand typo" 2 "finger_radus: not a hand field; did you mean finger_radius?" 
 echo '{}' >"$tmp/empty_hand.json"
 run "empty hand" 2 "an empty hand file" plan "$root/meshes/box.obj" --hand "$tmp/empty_hand.json"
 
+# --- URDF hands: a fixture whose links are STL meshes (package:// and relative
+# paths) plans end to end, and its plan matches the schema.
+fixture=$root/tests/data/hands/mesh_jaw/urdf/mesh_jaw.grasp.json
+"$grasp" plan "$root/meshes/box.obj" --hand "$fixture" --top 3 -o "$tmp/mesh_jaw.json" 2>"$tmp/err" &&
+  "$py" - "$tmp/mesh_jaw.json" <<'PY' && validate "$tmp/mesh_jaw.json" && ok || bad "mesh-link hand: $(head -c 300 "$tmp/err")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["hand"]["model"] == "urdf" and d["hand"]["urdf"]["path"].endswith("mesh_jaw.urdf")
+assert [j["name"] for j in d["hand"]["urdf"]["joints"] if j["actuated"]] == ["left_joint"]
+assert d["grasps"] and all(g["holds"] for g in d["grasps"])
+for g in d["grasps"]:
+    assert sorted(c["link"] for c in g["contacts"]) == ["left", "right"]
+    assert g["joints"]["names"] == ["left_joint", "right_joint"]
+    assert g["joints"]["grasp"][0] == g["joints"]["grasp"][1]  # the mimic follows
+    assert abs(2 * g["joints"]["grasp"][0] - g["opening"]) < 0.002  # the gap is the contacts' distance
+PY
+for hand in parallel-jaw three-finger four-finger; do
+  "$grasp" plan "$root/meshes/box.obj" --hand "$hand" --mass 0.05 --top 2 -o "$tmp/$hand.json" 2>/dev/null
+  validate "$tmp/$hand.json" && ok || bad "$hand: the plan does not match the schema"
+done
+# A URDF hand whose mesh is missing, a grasp description without its URDF.
+mkdir -p "$tmp/broken/urdf"
+cp "$root/tests/data/hands/mesh_jaw/urdf/"* "$tmp/broken/urdf/"
+run "mesh not found" 2 "link 'body': mesh '../meshes/body.stl' not found" plan "$root/meshes/box.obj" \
+  --hand "$tmp/broken/urdf/mesh_jaw.grasp.json"
+rm "$tmp/broken/urdf/mesh_jaw.urdf"
+run "urdf missing" 2 "urdf: no such file" plan "$root/meshes/box.obj" --hand "$tmp/broken/urdf/mesh_jaw.grasp.json"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
