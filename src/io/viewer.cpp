@@ -13,6 +13,7 @@
 
 #include "grasp/common/errors.hpp"
 #include "grasp/io/file_hash.hpp"
+#include "grasp/io/urdf_hand.hpp"
 #include "grasp/mesh/mesh.hpp"
 #include "io/viewer_assets.hpp"
 
@@ -57,6 +58,89 @@ ordered_json mesh_data(const TriangleMesh& mesh) {
           {"triangle_count", mesh.triangles.size()}};
 }
 
+// A 4x4 pose, column-major as three.js's Matrix4.fromArray reads it.
+ordered_json column_major(const Eigen::Isometry3d& X) {
+  ordered_json m = ordered_json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) m.push_back(X.matrix()(r, c));
+  return m;
+}
+
+ordered_json shape_data(const LinkShape& s, const std::string& link) {
+  ordered_json j;
+  j["link"] = link;
+  switch (s.kind) {
+    case LinkShape::Kind::kBox:
+      j["kind"] = "box";
+      j["size"] = {s.size.x(), s.size.y(), s.size.z()};
+      break;
+    case LinkShape::Kind::kSphere:
+      j["kind"] = "sphere";
+      j["radius"] = s.radius;
+      break;
+    case LinkShape::Kind::kCylinder:
+      j["kind"] = "cylinder";
+      j["radius"] = s.radius;
+      j["length"] = s.length;
+      break;
+    case LinkShape::Kind::kMesh:
+      j["kind"] = "mesh";
+      j["mesh"] = mesh_data(*s.mesh);
+      break;
+  }
+  return j;
+}
+
+// The grasp description a plan names: as written, else the shipped preset.
+std::shared_ptr<const KinematicHand> plan_hand(const ordered_json& hand) {
+  const std::string description = hand["urdf"].value("description", std::string());
+  std::error_code ec;
+  if (std::filesystem::exists(description, ec)) return load_kinematic_hand(description);
+  const std::string preset = kinematic_preset_path(hand.value("name", std::string()));
+  if (!preset.empty()) return load_kinematic_hand(preset, true);
+  throw FileError("hand.urdf.description '" + description + "' does not exist here");
+}
+
+// A URDF hand's links for the page: every collision shape once, and its pose at
+// each grasp's grasp and pre-grasp postures. Null for the fingertip model.
+ordered_json hand_data(const ordered_json& plan) {
+  const ordered_json& hand = plan.value("hand", ordered_json::object());
+  if (!hand.contains("urdf")) return nullptr;
+  ordered_json out;
+  try {
+    const std::shared_ptr<const KinematicHand> k = plan_hand(hand);
+    ordered_json shapes = ordered_json::array();
+    for (const HandLink& link : k->links)
+      for (const LinkShape& s : link.shapes) shapes.push_back(shape_data(s, link.name));
+    ordered_json poses = ordered_json::array();
+    for (const ordered_json& g : plan["grasps"]) {
+      Eigen::Isometry3d X_OR = Eigen::Isometry3d::Identity();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) X_OR.matrix()(r, c) = g["palm"]["transform"][r][c].get<double>();
+      const auto names = g["joints"]["names"].get<std::vector<std::string>>();
+      ordered_json at;
+      for (const char* posture : {"grasp", "pregrasp"}) {
+        Eigen::Isometry3d X = X_OR;
+        if (std::string(posture) == "pregrasp")
+          for (int i = 0; i < 3; ++i)
+            X.translation()[i] -= g["pregrasp"]["distance"].get<double>() * g["approach"][i].get<double>();
+        const Eigen::VectorXd q =
+            dofs_from_joint_values(*k, names, g["joints"][posture].get<std::vector<double>>());
+        ordered_json list = ordered_json::array();
+        for (const PlacedShape& p : placed_shapes(*k, X, q)) list.push_back(column_major(p.X_OS));
+        at[posture] = list;
+      }
+      poses.push_back(at);
+    }
+    out["shapes"] = shapes;
+    out["poses"] = poses;
+    out["error"] = nullptr;
+  } catch (const std::exception& e) {  // the page still shows the plan, with the reason
+    out = {{"error", std::string("the hand's links cannot be drawn: ") + e.what()}};
+  }
+  return out;
+}
+
 ordered_json item_data(const ViewerItem& item) {
   ordered_json j;
   j["name"] = item.name;
@@ -66,6 +150,7 @@ ordered_json item_data(const ViewerItem& item) {
   }
   j["plan"] = ordered_json::parse(item.plan_json);
   j["mesh"] = mesh_data(item.mesh);
+  j["hand"] = hand_data(j["plan"]);
   j["error"] = nullptr;
   return j;
 }
@@ -91,6 +176,7 @@ std::string page(const char* mode, const ordered_json& items) {
       "<label><input type=\"checkbox\" id=\"paper\"> the paper's equilibrating and interaction "
       "parts (p)</label>"
       "<label><input type=\"checkbox\" id=\"cones\" checked> friction cones (c)</label>"
+      "<label><input type=\"checkbox\" id=\"pregrasp\"> the hand at the pre-grasp (g)</label>"
       "<span>up/down or j/k: select; t: transparency; drag: orbit, right-drag: pan, wheel: "
       "zoom</span></header>\n";
   html += "<div id=\"error\" hidden></div>\n";

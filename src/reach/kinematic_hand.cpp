@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 
@@ -68,6 +69,30 @@ void forward_kinematics(const KinematicHand& hand, const VectorXd& q, std::vecto
     const double value = j.dof >= 0 ? j.multiplier * q[j.dof] + j.offset : 0.0;
     (*X_RL)[j.child_link] = (*X_RL)[j.parent_link] * j.X_PJ * joint_motion(j, value);
   }
+}
+
+std::vector<PlacedShape> placed_shapes(const KinematicHand& hand, const Isometry3d& X_OR,
+                                       const VectorXd& q) {
+  std::vector<Isometry3d> X_RL;
+  forward_kinematics(hand, q, &X_RL);
+  std::vector<PlacedShape> out;
+  for (size_t l = 0; l < hand.links.size(); ++l)
+    for (size_t s = 0; s < hand.links[l].shapes.size(); ++s)
+      out.push_back({static_cast<int>(l), static_cast<int>(s), X_OR * X_RL[l] * hand.links[l].shapes[s].X_LS});
+  return out;
+}
+
+VectorXd dofs_from_joint_values(const KinematicHand& hand, const std::vector<std::string>& names,
+                                const std::vector<double>& values) {
+  VectorXd q(hand.dofs());
+  for (int d = 0; d < hand.dofs(); ++d) {
+    const std::string& name = hand.joints[hand.dof_joint[d]].name;
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end() || static_cast<size_t>(it - names.begin()) >= values.size())
+      throw std::invalid_argument("joints: no value for joint '" + name + "' of hand '" + hand.name + "'");
+    q[d] = values[it - names.begin()];
+  }
+  return q;
 }
 
 FingertipState fingertip_state(const KinematicHand& hand, const std::vector<Isometry3d>& X_RL,

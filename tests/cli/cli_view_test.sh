@@ -71,6 +71,10 @@ state=$(body_attr "$tmp/dom.html" state)
 [ "$(body_attr "$tmp/dom.html" grasps)" = 5 ] && ok || bad "grasps: $(body_attr "$tmp/dom.html" grasps)"
 [ "$(body_attr "$tmp/dom.html" selected)" = 1 ] && ok || bad "selected: $(body_attr "$tmp/dom.html" selected)"
 [ "$(body_attr "$tmp/dom.html" contacts)" = 3 ] && ok || bad "contacts: $(body_attr "$tmp/dom.html" contacts)"
+# The default three-finger hand is a URDF: every collision shape of its links is drawn.
+shapes=$(grep -c "<collision" "$root/hands/three-finger.urdf")
+[ "$(body_attr "$tmp/dom.html" links)" = "$shapes" ] && ok || bad "links: $(body_attr "$tmp/dom.html" links), wanted $shapes"
+[ "$(body_attr "$tmp/dom.html" pregrasp)" = hidden ] && ok || bad "pre-grasp shown by default"
 [ "$(body_attr "$tmp/dom.html" resources)" = 0 ] && ok ||
   bad "the page loaded: $(body_attr "$tmp/dom.html" resource-list)"
 triangles=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['mesh']['triangles'])" "$tmp/plan.json")
@@ -137,7 +141,8 @@ for y in range(60, h, 2):
             other += 1
 total = ((h - 60) // 2) * (int(w * 0.7) // 2)
 print(f"object grey {grey}, finger blue {blue}, other {other} of {total} sampled pixels")
-sys.exit(0 if grey > 0.03 * total and blue > 0.005 * total else 1)
+# (The URDF hand covers much of the object, hence 1.5 %.)
+sys.exit(0 if grey > 0.015 * total and blue > 0.005 * total else 1)
 PY
 
 # --- The batch gallery: every good object drawn, the bad one listed.

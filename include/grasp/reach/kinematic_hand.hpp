@@ -116,6 +116,23 @@ Eigen::VectorXd joint_values(const KinematicHand& hand, const Eigen::VectorXd& q
 void forward_kinematics(const KinematicHand& hand, const Eigen::VectorXd& q,
                         std::vector<Eigen::Isometry3d>* X_RL);
 
+/// Every collision shape of the hand at posture q with the root at X_OR: pairs of
+/// (link, shape index) with the shape frame's pose X_OS, links in order.
+struct PlacedShape {
+  int link{-1};
+  int shape{-1};  ///< index into hand.links[link].shapes
+  Eigen::Isometry3d X_OS{Eigen::Isometry3d::Identity()};
+};
+std::vector<PlacedShape> placed_shapes(const KinematicHand& hand, const Eigen::Isometry3d& X_OR,
+                                       const Eigen::VectorXd& q);
+
+/// The degrees of freedom from every moving joint's value by name (as a plan's
+/// grasp.joints lists them): each dof takes its master joint's value.
+/// @throws std::invalid_argument naming a master joint that `names` lacks.
+Eigen::VectorXd dofs_from_joint_values(const KinematicHand& hand,
+                                       const std::vector<std::string>& names,
+                                       const std::vector<double>& values);
+
 /// Where finger f's tip reference point (sphere centre or pad face centre) is in
 /// the root frame, its contact normal there, and d p / d q (3 x dofs).
 struct FingertipState {

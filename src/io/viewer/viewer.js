@@ -86,13 +86,49 @@
     return m;
   }
 
-  // An arrow for a force f [N] acting AT point p: it ends at p.
-  function forceArrow(p, f, scale, colour) {
+  // An arrow for a force f [N] acting AT point p: it ends at p. A solid shaft and
+  // head (a line would be one pixel wide, lost inside the fingers).
+  function forceArrow(p, f, scale, colour, radius) {
     const length = f.length() * scale;
     if (!(length > 0)) return null;
     const dir = f.clone().normalize();
     const tail = p.clone().addScaledVector(dir, -length);
-    return new THREE.ArrowHelper(dir, tail, length, colour, 0.25 * length, 0.12 * length);
+    const head = Math.min(0.3 * length, 6 * radius);
+    const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6 });
+    const group = new THREE.Group();
+    const neck = p.clone().addScaledVector(dir, -head);
+    if (length > head) group.add(cylinder(tail, neck, radius, material));
+    const cone = new THREE.Mesh(new THREE.ConeGeometry(2.2 * radius, head, 16), material);
+    cone.quaternion.copy(alongY(neck, p));
+    cone.position.copy(neck).addScaledVector(dir, head / 2);
+    group.add(cone);
+    return group;
+  }
+
+  // One URDF collision shape, in its own frame (three.js cylinders run along Y,
+  // URDF's along Z).
+  function shapeGeometry(shape) {
+    if (shape.kind === "box") return new THREE.BoxGeometry(shape.size[0], shape.size[1], shape.size[2]);
+    if (shape.kind === "sphere") return new THREE.SphereGeometry(shape.radius, 24, 16);
+    if (shape.kind === "cylinder") {
+      const g = new THREE.CylinderGeometry(shape.radius, shape.radius, shape.length, 24, 1);
+      g.rotateX(Math.PI / 2);
+      return g;
+    }
+    return objectGeometry(shape.mesh);
+  }
+
+  // The hand's links at one posture: poses are column-major 4x4 arrays.
+  function handLinks(hand, poses, material) {
+    const group = new THREE.Group();
+    hand.shapes.forEach((shape, i) => {
+      if (!shape.geometry) shape.geometry = shapeGeometry(shape);
+      const m = new THREE.Mesh(shape.geometry, material);
+      m.matrixAutoUpdate = false;
+      m.matrix.fromArray(poses[i]);
+      group.add(m);
+    });
+    return group;
   }
 
   function axes(R, origin, size, opacity) {
@@ -134,10 +170,11 @@
     return { scene, object, material, geometry };
   }
 
-  function buildGrasp(plan, g, size, show) {
+  function buildGrasp(plan, g, size, show, links) {
     const group = new THREE.Group();
     const hand = plan.hand;
     const r = hand.finger_radius;
+    const arrowRadius = Math.max(size / 400, 0.0008);
     const mu = plan.settings.mu;
     let fmax = 0;
     for (const c of g.contacts) fmax = Math.max(fmax, v3(c.force).length());
@@ -145,19 +182,34 @@
     const finger = new THREE.MeshStandardMaterial({ color: 0x3d5afe, roughness: 0.5 });
     const tipMaterial = (ratio) =>
       new THREE.MeshStandardMaterial({ color: frictionColour(ratio), roughness: 0.4 });
+    if (links) {
+      // A URDF hand: its links at the grasp, and on request at the pre-grasp.
+      const metal = new THREE.MeshStandardMaterial({ color: 0x4f6bed, roughness: 0.5 });
+      group.add(handLinks(links.hand, links.poses.grasp, metal));
+      if (show.pregrasp) {
+        const ghost = new THREE.MeshStandardMaterial({
+          color: 0x5c6bc0, transparent: true, opacity: 0.3, depthWrite: false });
+        group.add(handLinks(links.hand, links.poses.pregrasp, ghost));
+      }
+    }
     for (const c of g.contacts) {
       const p = v3(c.position), n = v3(c.normal).normalize(), a = v3(c.approach).normalize();
       const ratio = c.tan_phi === null ? NaN : c.tan_phi / mu;
-      const tip = p.clone().addScaledVector(n, r + hand.clearance);
-      const base = tip.clone().addScaledVector(a, hand.finger_length);
-      group.add(sphere(tip, r, tipMaterial(ratio)));
-      group.add(cylinder(tip, base, r, finger));
-      group.add(sphere(base, r, finger));
-      const arrow = forceArrow(p, v3(c.force), scale, 0x111111);
+      if (links) {
+        // The contact, coloured by the friction it uses.
+        group.add(sphere(p, Math.max(size / 120, 0.0015), tipMaterial(ratio)));
+      } else {
+        const tip = p.clone().addScaledVector(n, r + hand.clearance);
+        const base = tip.clone().addScaledVector(a, hand.finger_length);
+        group.add(sphere(tip, r, tipMaterial(ratio)));
+        group.add(cylinder(tip, base, r, finger));
+        group.add(sphere(base, r, finger));
+      }
+      const arrow = forceArrow(p, v3(c.force), scale, 0x111111, arrowRadius);
       if (arrow) group.add(arrow);
       if (show.paper) {
-        const eq = forceArrow(p, v3(c.equilibrating_force), scale, 0x00897b);
-        const it = forceArrow(p, v3(c.interaction_force), scale, 0xf57c00);
+        const eq = forceArrow(p, v3(c.equilibrating_force), scale, 0x00897b, arrowRadius);
+        const it = forceArrow(p, v3(c.interaction_force), scale, 0xf57c00, arrowRadius);
         if (eq) group.add(eq);
         if (it) group.add(it);
       }
@@ -268,7 +320,27 @@
     controls.target.copy(target);
     controls.update();
 
-    const show = { paper: false, cones: true };
+    const show = { paper: false, cones: true, pregrasp: false };
+    const hand = item.hand && !item.hand.error ? item.hand : null;
+    if (item.hand && item.hand.error) document.getElementById("details").textContent = item.hand.error;
+    // Frame the object and the hand at the first grasp.
+    if (hand && grasps.length > 0) {
+      const box = new THREE.Box3().setFromObject(world.object);
+      const links = handLinks(hand, hand.poses[0].grasp, new THREE.MeshBasicMaterial());
+      links.updateMatrixWorld(true);
+      links.children.forEach((m) => {
+        m.geometry.computeBoundingBox();
+        box.union(m.geometry.boundingBox.clone().applyMatrix4(m.matrix));
+      });
+      const sphereAll = box.getBoundingSphere(new THREE.Sphere());
+      target.copy(sphereAll.center);
+      // The bounding sphere fills most of the 40-degree view.
+      camera.position.copy(target).add(new THREE.Vector3(1.3, -1.8, 1.1).multiplyScalar(1.6 * sphereAll.radius));
+      camera.far = 200 * sphereAll.radius;
+      camera.updateProjectionMatrix();
+      controls.target.copy(target);
+      controls.update();
+    }
     let selected = 0;
     let graspGroup = null, loadGroup = null;
     const list = document.getElementById("list");
@@ -284,7 +356,8 @@
       if (graspGroup) world.scene.remove(graspGroup);
       if (loadGroup) world.scene.remove(loadGroup);
       const g = grasps[selected];
-      graspGroup = buildGrasp(plan, g, size, show);
+      graspGroup = buildGrasp(plan, g, size, show,
+                              hand ? { hand, poses: hand.poses[selected] } : null);
       loadGroup = buildLoad(plan, g, size);
       world.scene.add(graspGroup);
       world.scene.add(loadGroup);
@@ -292,6 +365,8 @@
       document.getElementById("details").innerHTML = details(plan, g);
       body.dataset.selected = g.rank;
       body.dataset.contacts = g.contacts.length;
+      body.dataset.links = hand ? hand.shapes.length : 0;
+      body.dataset.pregrasp = show.pregrasp ? "shown" : "hidden";
       render();
     }
 
@@ -312,8 +387,9 @@
     window.addEventListener("keydown", (e) => {
       if (e.key === "ArrowDown" || e.key === "j" || e.key === "n") select(selected + 1);
       else if (e.key === "ArrowUp" || e.key === "k") select(selected - 1);
-      else if (e.key === "p") { show.paper = !show.paper; select(selected); }
-      else if (e.key === "c") { show.cones = !show.cones; select(selected); }
+      else if (e.key === "p") { show.paper = !show.paper; sync(); select(selected); }
+      else if (e.key === "c") { show.cones = !show.cones; sync(); select(selected); }
+      else if (e.key === "g") { show.pregrasp = !show.pregrasp; sync(); select(selected); }
       else if (e.key === "t") {
         world.material.opacity = world.material.opacity < 1 ? 1 : 0.85;
         render();
@@ -328,6 +404,16 @@
       show.cones = e.target.checked;
       select(selected);
     });
+    document.getElementById("pregrasp").addEventListener("change", (e) => {
+      show.pregrasp = e.target.checked;
+      select(selected);
+    });
+    // The checkboxes follow the keys.
+    function sync() {
+      document.getElementById("paper").checked = show.paper;
+      document.getElementById("cones").checked = show.cones;
+      document.getElementById("pregrasp").checked = show.pregrasp;
+    }
     resize();
     select(0);
     body.dataset.grasps = grasps.length;
@@ -355,7 +441,8 @@
       if (item.error) {
         ++errors;
         card.className = "error";
-        caption.textContent = `${item.name}: ${item.error}`;
+        // The loader's messages start with the path already.
+        caption.textContent = item.error.startsWith(item.name) ? item.error : `${item.name}: ${item.error}`;
         card.appendChild(caption);
         grid.appendChild(card);
         continue;
@@ -370,7 +457,9 @@
       camera.lookAt(bounds.center);
       const best = (plan.grasps || [])[0];
       if (best) {
-        world.scene.add(buildGrasp(plan, best, size, { paper: false, cones: false }));
+        const hand = item.hand && !item.hand.error ? item.hand : null;
+        world.scene.add(buildGrasp(plan, best, size, { paper: false, cones: false, pregrasp: false },
+                                   hand ? { hand, poses: hand.poses[0] } : null));
         world.scene.add(buildLoad(plan, best, size));
       }
       renderer.render(world.scene, camera);
