@@ -11,6 +11,7 @@
 #include "cli/summary.hpp"
 #include "grasp/io/json_io.hpp"
 #include "grasp/io/moveit.hpp"
+#include "grasp/io/scene_export.hpp"
 #include "grasp/io/plan_json.hpp"
 #include "grasp/io/viewer.hpp"
 #include "grasp/plan/plan_mesh.hpp"
@@ -23,6 +24,7 @@ struct PlanCommandArgs {
   std::string output;
   std::string html;
   std::string moveit;
+  std::string scene;
   MoveItOptions moveit_options;
   OutputStyle style;
 };
@@ -31,8 +33,11 @@ int run_plan(const PlanCommandArgs& args) {
   refuse_same_files({{"the mesh", args.plan.request.mesh_path},
                      {"-o", args.output},
                      {"--html", args.html},
-                     {"--moveit", args.moveit}});
-  const MeshPlan plan = plan_mesh(build_request(args.plan));
+                     {"--moveit", args.moveit},
+                     {"--export-scene", args.scene}});
+  const PlanRequest request = build_request(args.plan);
+  const LoadedMesh loaded = load_plan_mesh(request);
+  const MeshPlan plan = plan_mesh(request, loaded);
   print_warnings(plan.warnings, args.style.verbosity());
   const std::string text = dump_pretty(plan_json(plan));
   if (wants_summary(args.style, args.output)) {
@@ -47,6 +52,7 @@ int run_plan(const PlanCommandArgs& args) {
   }
   if (!args.moveit.empty())
     emit(moveit_grasps_yaml(text, plan.mesh.file, args.moveit_options), args.moveit);
+  if (!args.scene.empty()) emit(scene_glb(loaded.mesh, plan), args.scene);
   if (plan.holds()) return kExitOk;
   std::cerr << "grasp: " << plan.mesh.file << ": " << why_none(plan) << "\n";
   return kExitNoAnswer;
@@ -65,6 +71,9 @@ Command add_plan_command(CLI::App& app) {
                   "Also write the page grasp view makes of the plan here (self-contained HTML)");
   cmd->add_option("--moveit", args->moveit,
                   "Also write the grasps as MoveIt's moveit_msgs/Grasp (YAML) here");
+  cmd->add_option("--export-scene", args->scene,
+                  "Also write the object and the hand at each returned grasp as a glTF binary "
+                  "scene (.glb) here");
   add_moveit_options(cmd, &args->moveit_options);
   add_output_style_options(cmd, &args->style);
   add_plan_options(cmd, &args->plan, /*with_threads=*/true);

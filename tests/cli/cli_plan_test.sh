@@ -193,6 +193,28 @@ for hand in parallel-jaw three-finger four-finger; do
   "$grasp" plan "$root/meshes/box.obj" --hand "$hand" --mass 0.05 --top 2 -o "$tmp/$hand.json" 2>/dev/null
   validate "$tmp/$hand.json" && ok || bad "$hand: the plan does not match the schema"
 done
+# --- --export-scene: a glTF binary with the object and the hand at each grasp.
+for hand in three-finger fingertips; do
+  "$grasp" plan "$root/meshes/mug.obj" --hand "$hand" --top 3 -o "$tmp/scene.json" \
+    --export-scene "$tmp/scene.glb" 2>"$tmp/err" &&
+    "$py" - "$tmp/scene.glb" "$tmp/scene.json" "$root/hands/$hand.urdf" <<'PY' && ok || bad "--export-scene ($hand): $(head -c 300 "$tmp/err")"
+import json, os, struct, sys
+data = open(sys.argv[1], "rb").read()
+magic, version, length = struct.unpack("<4sII", data[:12])
+assert magic == b"glTF" and version == 2 and length == len(data)
+n, kind = struct.unpack("<II", data[12:20])
+assert kind == 0x4E4F534A  # JSON
+gltf = json.loads(data[20:20 + n])
+plan = json.load(open(sys.argv[2]))
+nodes = {node["name"]: node for node in gltf["nodes"]}
+obj = gltf["meshes"][nodes["object"]["mesh"]]["primitives"][0]
+assert gltf["accessors"][obj["attributes"]["POSITION"]]["count"] == plan["mesh"]["vertices"]
+shapes = open(sys.argv[3]).read().count("<collision") if os.path.exists(sys.argv[3]) else len(plan["grasps"][0]["contacts"])
+for k in range(1, len(plan["grasps"]) + 1):
+    assert len(nodes[f"grasp_{k}"]["children"]) == shapes, (k, len(nodes[f"grasp_{k}"]["children"]), shapes)
+PY
+done
+
 # A URDF hand whose mesh is missing, a grasp description without its URDF.
 mkdir -p "$tmp/broken/urdf"
 cp "$root/tests/data/hands/mesh_jaw/urdf/"* "$tmp/broken/urdf/"
