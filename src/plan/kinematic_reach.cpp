@@ -109,15 +109,31 @@ Rejection reach_contacts(const KinematicHand& hand, const HandPose& tcp_guess, P
     const Vector3d p_T = X_OT.inverse() * g->fingers[k].p_OC;
     contact_angle[k] = std::atan2(p_T.y(), p_T.x());
   }
-  bool misaligned = false;
-  for (const std::vector<int>& a : assignments(finger_angle, contact_angle)) {
-    const Isometry3d X_OT_rolled =
-        X_OT * Eigen::AngleAxisd(roll_for(a, finger_angle, contact_angle), Vector3d::UnitZ());
+  // The assignments by how far the rolled mid posture starts from its targets;
+  // the first few are tried.
+  struct Try {
+    std::vector<int> a;
+    Isometry3d X_OR;
     std::array<Vector3d, kMaxFingers> targets;
-    for (int k = 0; k < n; ++k)
-      targets[k] = fingertip_target(hand, a[k], g->fingers[k].p_OC, g->fingers[k].normal_O);
-    const HandIkResult ik = solve_hand_ik(hand, targets.data(), a.data(), n,
-                                          X_OT_rolled * hand.X_RT.inverse(), q_mid);
+    double error;
+  };
+  std::vector<Try> tries;
+  for (const std::vector<int>& a : assignments(finger_angle, contact_angle)) {
+    Try t{a, X_OT * Eigen::AngleAxisd(roll_for(a, finger_angle, contact_angle), Vector3d::UnitZ()) *
+                 hand.X_RT.inverse(), {}, 0.0};
+    for (int k = 0; k < n; ++k) {
+      t.targets[k] = fingertip_target(hand, a[k], g->fingers[k].p_OC, g->fingers[k].normal_O);
+      t.error += (t.X_OR * fingertip_state(hand, X_RL, a[k]).p_R - t.targets[k]).squaredNorm();
+    }
+    tries.push_back(std::move(t));
+  }
+  std::stable_sort(tries.begin(), tries.end(), [](const Try& x, const Try& y) { return x.error < y.error; });
+  constexpr size_t kTries = 3;
+  if (tries.size() > kTries) tries.resize(kTries);
+  bool misaligned = false;
+  for (const Try& t : tries) {
+    const std::vector<int>& a = t.a;
+    const HandIkResult ik = solve_hand_ik(hand, t.targets.data(), a.data(), n, t.X_OR, q_mid);
     if (!ik.converged) continue;
     if (!tips_face_surface(hand, *g, a, ik)) {
       misaligned = true;
@@ -181,7 +197,9 @@ Rejection rejection_of(HandHit hit) {
 Rejection check_links(const KinematicHand& hand, const HandCollision& collision, PlannedGrasp* g) {
   KinematicGrasp& kg = g->kinematic;
   kg.q_pregrasp = pregrasp_posture(hand, kg.q);
-  double step = 0.005;  // [m], and never longer than a fingertip's radius
+  // Paths in steps of the smallest fingertip radius (a pad's: half its smaller
+  // side), so that no fingertip jumps over a surface it would cross.
+  double step = 0.05;  // [m]
   for (const KinematicFinger& f : hand.fingers)
     step = std::min(step, f.tip.kind == FingertipGeometry::Kind::kSphere ? f.tip.radius
                                                                          : 0.5 * f.tip.pad_size.minCoeff());

@@ -212,10 +212,15 @@ HandIkResult solve_hand_ik(const KinematicHand& hand, const Vector3d* targets_O,
   r.q = q_guess.cwiseMax(lo).cwiseMin(hi);
   const int dofs = hand.dofs();
   std::vector<bool> locked(6 + dofs, false);
+  std::vector<double> history;  // the error at each iteration
   for (r.iterations = 0;; ++r.iterations) {
     IkSystem s = ik_system(hand, targets_O, assignment, n, r.X_OR, r.q, 1.0 / options.rotation_scale);
     r.max_error = s.max_error;
     if (s.max_error <= options.tolerance || r.iterations >= options.max_iterations) break;
+    // Stalled: the error has not fallen by a tenth in the last `stall` steps.
+    history.push_back(s.max_error);
+    const size_t stall = static_cast<size_t>(std::max(1, options.stall_iterations));
+    if (history.size() > stall && s.max_error > 0.9 * history[history.size() - 1 - stall]) break;
     // Far from the targets, a step of at most 2 cm per fingertip keeps the
     // linearisation honest.
     const double cap = 0.02;

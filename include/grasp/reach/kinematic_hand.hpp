@@ -172,7 +172,9 @@ struct HandIkResult {
   bool converged{false};  ///< max_error <= tolerance
 };
 struct HandIkOptions {
-  int max_iterations{80};
+  int max_iterations{60};
+  /// Give up when the error has not fallen by a tenth over this many steps.
+  int stall_iterations{8};
   double tolerance{1e-6};  ///< [m]
   double damping{1e-3};    ///< lambda of the damped least squares [m]
   double rotation_scale{0.1};  ///< [m]: a palm rotation of 1 rad counts like this translation
