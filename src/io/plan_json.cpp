@@ -169,12 +169,7 @@ void add_frames_json(const GraspFrames& f, ordered_json* j) {
 // A kinematic grasp: the root link's pose and every moving joint's value.
 void add_kinematic_json(const PlannedGrasp& g, const KinematicHand& k, ordered_json* j) {
   const KinematicGrasp& kg = g.kinematic;
-  HandPose root;
-  root.p_OH = kg.X_OR.translation();
-  root.R_OH = kg.X_OR.linear();
-  root.q_OH = Eigen::Quaterniond(root.R_OH).normalized();
-  if (root.q_OH.w() < 0) root.q_OH.coeffs() *= -1.0;
-  ordered_json palm = frame_json(root);
+  ordered_json palm = frame_json(make_pose(kg.X_OR.translation(), kg.X_OR.linear()));
   palm["link"] = k.links[0].name;
   (*j)["palm"] = palm;
   const Eigen::VectorXd grasp = joint_values(k, kg.q), pregrasp = joint_values(k, kg.q_pregrasp);

@@ -21,14 +21,7 @@ Isometry3d isometry(const HandPose& p) {
   return X;
 }
 
-HandPose pose_of(const Isometry3d& X) {
-  HandPose p;
-  p.p_OH = X.translation();
-  p.R_OH = X.linear();
-  p.q_OH = Eigen::Quaterniond(p.R_OH).normalized();
-  if (p.q_OH.w() < 0) p.q_OH.coeffs() *= -1.0;
-  return p;
-}
+HandPose pose_of(const Isometry3d& X) { return make_pose(X.translation(), X.linear()); }
 
 // Indices 0..n-1 sorted by angle.
 std::vector<int> by_angle(const std::vector<double>& angle) {
@@ -267,12 +260,7 @@ GraspFrames kinematic_frames(const KinematicHand& hand, const PlannedGrasp& g, c
   f.tcp = pose_of(X_OT);
   f.flange = pose_of(X_OF);
   f.approach_O = X_OT.linear().col(2);
-  f.pregrasp_distance = hand.pregrasp_distance;
-  f.pregrasp_tcp_O = f.tcp.p_OH - hand.pregrasp_distance * f.approach_O;
-  f.pregrasp_flange_O = f.flange.p_OH - hand.pregrasp_distance * f.approach_O;
-  f.retreat_distance = hand.retreat_distance;
-  const double force = load.force_O.norm();
-  f.retreat_direction_O = force > 0.0 ? Vector3d(load.force_O / force) : Vector3d(-f.approach_O);
+  add_pregrasp_and_retreat(hand.pregrasp_distance, hand.retreat_distance, load, &f);
   if (g.n == 2) {
     f.opening = (g.fingers[1].p_OC - g.fingers[0].p_OC).norm();
     std::vector<Isometry3d> X_pre;

@@ -30,8 +30,6 @@ struct Evaluation {
 
 }  // namespace
 
-namespace {
-
 HandPose make_pose(const Vector3d& p_O, const Eigen::Matrix3d& R_O) {
   HandPose pose;
   pose.p_OH = p_O;
@@ -41,7 +39,16 @@ HandPose make_pose(const Vector3d& p_O, const Eigen::Matrix3d& R_O) {
   return pose;
 }
 
-}  // namespace
+void add_pregrasp_and_retreat(double pregrasp_distance, double retreat_distance, const Wrench& load,
+                              GraspFrames* frames) {
+  GraspFrames& f = *frames;
+  f.pregrasp_distance = pregrasp_distance;
+  f.pregrasp_tcp_O = f.tcp.p_OH - pregrasp_distance * f.approach_O;
+  f.pregrasp_flange_O = f.flange.p_OH - pregrasp_distance * f.approach_O;
+  f.retreat_distance = retreat_distance;
+  const double force = load.force_O.norm();
+  f.retreat_direction_O = force > 0.0 ? Vector3d(load.force_O / force) : Vector3d(-f.approach_O);
+}
 
 HandPose hand_pose(const FingerPlacement* fingers, int n, const Vector3d& p_Ocom,
                    const Wrench& load) {
@@ -90,12 +97,7 @@ GraspFrames grasp_frames(const HandPose& pose, const FingerPlacement* fingers, i
   f.approach_O = R_OT.col(2);
   f.tcp = make_pose(pose.p_OH, R_OT);
   f.flange = make_pose(pose.p_OH - hand.tcp_to_flange * f.approach_O, R_OT);
-  f.pregrasp_distance = hand.pregrasp_distance;
-  f.pregrasp_tcp_O = f.tcp.p_OH - hand.pregrasp_distance * f.approach_O;
-  f.pregrasp_flange_O = f.flange.p_OH - hand.pregrasp_distance * f.approach_O;
-  f.retreat_distance = hand.retreat_distance;
-  const double force = load.force_O.norm();
-  f.retreat_direction_O = force > 0.0 ? Vector3d(load.force_O / force) : Vector3d(-f.approach_O);
+  add_pregrasp_and_retreat(hand.pregrasp_distance, hand.retreat_distance, load, &f);
   if (n == 2) {
     f.opening = (fingers[1].p_OC - fingers[0].p_OC).norm();
     f.pregrasp_opening = std::min(hand.aperture, f.opening + 2.0 * hand.pregrasp_opening_margin);

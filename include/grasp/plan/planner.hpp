@@ -147,6 +147,15 @@ struct PlanResult {
   PlanStats stats;
 };
 
+/// The pose with position p_O and rotation R_O, its quaternion normalised with w >= 0.
+HandPose make_pose(const Eigen::Vector3d& p_O, const Eigen::Matrix3d& R_O);
+
+/// Sets the pre-grasp (pregrasp_distance back along the approach) and the retreat
+/// (along the load force, or back out without one) of frames whose tcp, flange and
+/// approach_O are set.
+void add_pregrasp_and_retreat(double pregrasp_distance, double retreat_distance, const Wrench& load,
+                              GraspFrames* frames);
+
 /// The hand frame for contacts with a given centre of mass and load.
 HandPose hand_pose(const FingerPlacement* fingers, int n, const Eigen::Vector3d& p_Ocom,
                    const Wrench& load);
