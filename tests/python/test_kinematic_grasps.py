@@ -37,10 +37,10 @@ EXPECTED_MISSES = {
     ("parallel-jaw", "master_chef_can"): ("unreachable", "102 mm across, the jaw opens 80 mm"),
     ("parallel-jaw", "cracker_box"): ("max_finger_force", "2.2 kg needs about 106 N per pad"),
     ("three-finger", "cracker_box"): ("max_finger_force", "2.2 kg needs about 19.4 N per tip, the limit is 19.2 N"),
-    # The Allegro-like fingertips push a few newtons within their joint efforts, and
-    # few contact sets sampled for the capsule model suit its thumb-against-fingers
-    # layout.
-    ("four-finger", "*"): ("", "fingertip forces of a few N; low yield of reachable sets"),
+    # Few contact sets sampled for the fingertip model suit the Allegro-like thumb
+    # against three fingers: 1 to 3 pass the link checks per object, and those cannot
+    # carry the load (or need more than its 2.6 N fingertips).
+    ("four-finger", "*"): ("", "few reachable, collision-free sets; weak fingertips"),
 }
 
 
