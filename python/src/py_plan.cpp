@@ -506,7 +506,7 @@ load: the wrench the fingers apply instead of the weight: a dict {"force", "poin
 units / scale: the mesh file's unit ("m", "cm", "mm", "in") or metres per unit.
 mass [kg] (default density x volume), density [kg/m^3], gravity (3,) [m/s^2],
 com (3,) [m]: the weight that is the default load.
-candidates, safety, strategies (list of "random", "antipodal", "symmetric"),
+candidates, safety, strategies (list of "random", "antipodal", "symmetric", "closing"),
 weights (dict: concurrency, axis, friction, force, isotropy), rank_weights (dict:
 posture, epsilon, force), refine, threads (0: all cores), method ("I", "II"),
 interaction ("paper", "combinatorial", "lp", "centroid"): as the CLI's options.

@@ -119,7 +119,7 @@ void add_ranking_options(CLI::App* cmd, PlanArgs* a, bool with_threads) {
                    "Candidate strategies, comma-separated")
       ->delimiter(',')
       ->allow_extra_args(false)
-      ->default_str("random,antipodal,symmetric");
+      ->default_str("random,antipodal,symmetric,closing");
   if (with_threads)
     cmd->add_option("--threads", p.threads, "Worker threads (0: all cores)")
         ->check(CLI::Range(0, 1024))

@@ -69,7 +69,7 @@ ordered_json settings_json(const PlanOptions& o) {
 ordered_json stats_json(const MeshPlan& plan) {
   const PlanStats& st = plan.result.stats;
   ordered_json made;
-  for (Strategy s : {Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric})
+  for (Strategy s : {Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric, Strategy::kClosing})
     made[to_string(s)] = st.sampler.made[static_cast<int>(s)];
   ordered_json rejected;
   for (int r = 1; r < kRejectionCount; ++r)

@@ -6,6 +6,12 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
+#include <random>
+
+#include "grasp/common/frames.hpp"
+#include "grasp/common/math.hpp"
+#include "grasp/common/parallel.hpp"
+#include "grasp/common/random.hpp"
 
 namespace grasp {
 namespace {
@@ -270,6 +276,157 @@ GraspFrames kinematic_frames(const KinematicHand& hand, const PlannedGrasp& g, c
     f.pregrasp_opening = (a - b).norm();
   }
   return f;
+}
+
+}  // namespace grasp
+
+namespace grasp {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+// The degrees of freedom each finger closes with (open != closed, on its own
+// chain), or empty when a closing dof is shared between fingers.
+std::vector<std::vector<int>> closing_dofs(const KinematicHand& hand) {
+  std::vector<std::vector<int>> out(hand.fingers.size());
+  std::vector<int> owner(hand.dofs(), -1);
+  for (size_t f = 0; f < hand.fingers.size(); ++f)
+    for (int j : hand.fingers[f].joints) {
+      const int d = hand.joints[j].dof;
+      if (d < 0 || hand.q_open[d] == hand.q_closed[d]) continue;
+      if (owner[d] >= 0 && owner[d] != static_cast<int>(f)) return {};
+      if (owner[d] < 0) out[f].push_back(d);
+      owner[d] = static_cast<int>(f);
+    }
+  for (const auto& dofs : out)
+    if (dofs.empty()) return {};
+  return out;
+}
+
+// How far finger f's tip surface is from the object at posture q (can be < 0).
+double tip_gap(const KinematicHand& hand, const Surface& surface, const Isometry3d& X_OR,
+               const VectorXd& q, int f, Vector3d* centre_O) {
+  std::vector<Isometry3d> X_RL;
+  forward_kinematics(hand, q, &X_RL);
+  const KinematicFinger& finger = hand.fingers[f];
+  *centre_O = X_OR * (X_RL[finger.tip_link] * finger.tip.center_L);
+  const double r = finger.tip.kind == FingertipGeometry::Kind::kSphere ? finger.tip.radius : 0.0;
+  return std::sqrt(surface.squared_distance(*centre_O)) - r;
+}
+
+// Closes finger f (its dofs `mine`) from q until its tip is `clearance` off the
+// surface; false when it closes fully without touching.
+bool close_finger(const KinematicHand& hand, const Surface& surface, const Isometry3d& X_OR,
+                  const std::vector<int>& mine, int f, VectorXd* q) {
+  const auto at = [&](double t) {
+    VectorXd v = *q;
+    for (int d : mine) v[d] = hand.q_open[d] + t * (hand.q_closed[d] - hand.q_open[d]);
+    return v;
+  };
+  Vector3d c;
+  if (tip_gap(hand, surface, X_OR, at(0.0), f, &c) <= hand.clearance) return false;  // starts inside
+  constexpr int kSteps = 24;
+  double before = 0.0;
+  for (int k = 1; k <= kSteps; ++k) {
+    const double t = static_cast<double>(k) / kSteps;
+    if (tip_gap(hand, surface, X_OR, at(t), f, &c) > hand.clearance) {
+      before = t;
+      continue;
+    }
+    double lo = before, hi = t;  // gap(lo) > clearance >= gap(hi)
+    for (int i = 0; i < 12; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (tip_gap(hand, surface, X_OR, at(mid), f, &c) > hand.clearance ? lo : hi) = mid;
+    }
+    *q = at(lo);
+    return true;
+  }
+  return false;
+}
+
+std::optional<ClosingCandidate> closing_attempt(const KinematicHand& hand, const Surface& surface,
+                                                const std::vector<std::vector<int>>& closing,
+                                                std::mt19937_64& rng) {
+  std::vector<SurfacePoint> start = surface.sample(1, rng);
+  if (start.empty()) return std::nullopt;
+  const Vector3d n = start[0].normal_O.normalized();
+  // The approach: the inward normal tilted up to 20 degrees about a random axis.
+  const Eigen::Matrix3d frame = frame_with_z(-n);
+  const double tilt = (20.0 * kPi / 180.0) * std::sqrt(uniform01(rng));
+  const double azimuth = 2 * kPi * uniform01(rng);
+  const Vector3d a = (std::cos(tilt) * frame.col(2) + std::sin(tilt) * (std::cos(azimuth) * frame.col(0) +
+                                                                       std::sin(azimuth) * frame.col(1)))
+                         .normalized();
+  const std::optional<SurfacePoint> far = surface.cast_ray(start[0].p_OS, a, 1e-4);
+  if (!far) return std::nullopt;
+  const double thickness = (far->p_OS - start[0].p_OS).norm();
+  Isometry3d X_OT = Isometry3d::Identity();
+  X_OT.linear() = frame_with_z(a) * Eigen::AngleAxisd(2 * kPi * uniform01(rng), Vector3d::UnitZ());
+  X_OT.translation() = start[0].p_OS + (0.2 + 0.4 * uniform01(rng)) * thickness * a;
+  ClosingCandidate c;
+  c.X_OR = X_OT * hand.X_RT.inverse();
+  c.q = hand.q_open;
+  const VectorXd lo = hand.lower(), hi = hand.upper();
+  for (int d = 0; d < hand.dofs(); ++d)
+    if (hand.q_open[d] == hand.q_closed[d]) c.q[d] = lo[d] + uniform01(rng) * (hi[d] - lo[d]);
+  const int n_fingers = static_cast<int>(hand.fingers.size());
+  for (int f = 0; f < n_fingers; ++f)
+    if (!close_finger(hand, surface, c.X_OR, closing[f], f, &c.q)) return std::nullopt;
+  c.set.strategy = Strategy::kClosing;
+  c.set.n = n_fingers;
+  for (int f = 0; f < n_fingers; ++f) {
+    Vector3d centre;
+    tip_gap(hand, surface, c.X_OR, c.q, f, &centre);
+    c.set.points[f] = surface.closest_point(centre);
+  }
+  return c;
+}
+
+}  // namespace
+
+bool can_close(const KinematicHand& hand) {
+  return hand.fingers.size() >= 3 && !closing_dofs(hand).empty();
+}
+
+std::vector<ClosingCandidate> closing_candidates(const KinematicHand& hand, const Surface& surface,
+                                                 int count, std::uint64_t seed, int threads,
+                                                 int* attempts) {
+  std::vector<ClosingCandidate> out;
+  const std::vector<std::vector<int>> closing = closing_dofs(hand);
+  if (count <= 0 || closing.empty()) return out;
+  const int tries = 2 * count;
+  std::vector<std::optional<ClosingCandidate>> made(tries);
+  parallel_for(tries, threads, [&](size_t i) {
+    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xC2B2AE3D27D4EB4Full * (i + 1) + 77);
+    made[i] = closing_attempt(hand, surface, closing, rng);
+  });
+  for (int i = 0; i < tries && static_cast<int>(out.size()) < count; ++i) {
+    ++*attempts;
+    if (made[i]) out.push_back(std::move(*made[i]));
+  }
+  return out;
+}
+
+Rejection reach_from(const KinematicHand& hand, const ClosingCandidate& start, PlannedGrasp* g) {
+  const int n = g->n;
+  std::array<Vector3d, kMaxFingers> targets;
+  std::array<int, kMaxFingers> a{};
+  for (int k = 0; k < n; ++k) {
+    a[k] = k;
+    targets[k] = fingertip_target(hand, k, g->fingers[k].p_OC, g->fingers[k].normal_O);
+  }
+  const HandIkResult ik = solve_hand_ik(hand, targets.data(), a.data(), n, start.X_OR, start.q);
+  if (!ik.converged) return Rejection::kUnreachable;
+  std::vector<int> assignment(a.begin(), a.begin() + n);
+  if (!tips_face_surface(hand, *g, assignment, ik)) return Rejection::kTipMisaligned;
+  KinematicGrasp& kg = g->kinematic;
+  kg.valid = true;
+  kg.X_OR = ik.X_OR;
+  kg.q = ik.q;
+  for (int k = 0; k < n; ++k) kg.finger[k] = k;
+  return Rejection::kNone;
 }
 
 }  // namespace grasp

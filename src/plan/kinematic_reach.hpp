@@ -3,6 +3,9 @@
 // kinematics onto a candidate's contacts, the pre-grasp posture, the FCL checks,
 // the per-finger force limits and joint efforts, and the frames a robot needs.
 
+#include <cstdint>
+#include <vector>
+
 #include "grasp/plan/planner.hpp"
 
 namespace grasp {
@@ -12,6 +15,35 @@ namespace grasp {
 /// 0's normal meets, with its normal there. False when that line meets nothing.
 /// (Sphere fingertips keep the sampled contacts.)
 bool snap_jaw_contacts(const KinematicHand& hand, const Surface& surface, PlannedGrasp* g);
+
+/// A candidate the hand made itself (Strategy::kClosing): the contacts where its
+/// fingertips came to rest, finger k on contact k, and the palm pose and posture
+/// that put them there (the inverse kinematics starts from it).
+struct ClosingCandidate {
+  CandidateSet set;
+  Eigen::Isometry3d X_OR{Eigen::Isometry3d::Identity()};
+  Eigen::VectorXd q;
+};
+
+/// Whether the hand can make closing candidates: 3 or more fingers, each closing
+/// through joints of its own (the joints that differ between the open and closed
+/// postures; the others, a spread say, are drawn at random per candidate).
+bool can_close(const KinematicHand& hand);
+
+/// Up to `count` closing candidates, from 2 * count attempts: a surface point and
+/// its normal; the approach along the inward normal tilted by up to 20 degrees; the
+/// TCP 20-60 % of the object's thickness along the approach beyond the point; a
+/// random roll and random values of the joints that do not close; then each finger
+/// closes from the open towards the closed posture until its tip is `clearance`
+/// off the surface (24 steps, then bisection on the surface distance). An attempt
+/// where a finger closes on nothing gives no candidate. Attempt i draws from its
+/// own stream of `seed`, so the result is the same at any thread count.
+std::vector<ClosingCandidate> closing_candidates(const KinematicHand& hand, const Surface& surface,
+                                                 int count, std::uint64_t seed, int threads,
+                                                 int* attempts);
+
+/// reach_contacts from a closing candidate's own posture, finger k on contact k.
+Rejection reach_from(const KinematicHand& hand, const ClosingCandidate& start, PlannedGrasp* g);
 
 /// Puts the hand's fingertips on g's contacts: tries the finger-to-contact
 /// assignments in the cyclic order of both around the approach (both directions),

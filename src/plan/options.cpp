@@ -140,7 +140,8 @@ const Names<Interaction>& interaction_names() {
 const Names<Strategy>& strategy_names() {
   static const Names<Strategy> kNames{{"random", Strategy::kRandom},
                                       {"antipodal", Strategy::kAntipodal},
-                                      {"symmetric", Strategy::kSymmetric}};
+                                      {"symmetric", Strategy::kSymmetric},
+                                      {"closing", Strategy::kClosing}};
   return kNames;
 }
 
@@ -182,6 +183,14 @@ void check_request(const PlanRequest& r, Spelling spelling) {
                      ": antipodal makes two-finger grasps only, and " +
                      option_name("fingers", spelling) + " is " + std::to_string(p.sampler.fingers) +
                      "; add random or symmetric, or plan with 2 fingers");
+  // Closing needs a URDF hand of 3 or more fingers: alone, anything else gets nothing.
+  const bool closing_only = std::all_of(p.sampler.strategies.begin(), p.sampler.strategies.end(),
+                                        [](Strategy s) { return s == Strategy::kClosing; });
+  const bool closes = r.hand && r.hand->kinematic && p.sampler.fingers >= 3;
+  if (closing_only && !closes)
+    throw InputError(option_name("strategies", spelling) +
+                     ": closing needs a URDF hand of 3 or more fingers (parallel-jaw and the "
+                     "fingertip model have none); add random or symmetric");
   c.within(p.safety_factor, 1, 100, "safety", "1 = the paper exactly");
   c.within(p.top, 1, 1e6, "top");
   c.within(p.refine, 1, 1e6, "refine");

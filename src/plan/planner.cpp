@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -119,6 +120,8 @@ struct EvaluationContext {
   double torque_length;   ///< [m], half the bounding-box diagonal
   const KinematicHand* kinematic;  ///< the hand's kinematics, or null for the capsule model
   const HandCollision* collision;  ///< its links against the object (kinematic hands)
+  /// The closing candidates' own postures, by candidate index (the others: none).
+  const std::vector<std::optional<ClosingCandidate>>* closing;
 };
 
 // The heuristic's geometric terms when the paper's solver found nothing (a soft
@@ -148,13 +151,16 @@ Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext&
     g.fingers[i].normal_O = set.points[i].normal_O;
     g.fingers[i].approach_O = set.points[i].normal_O;
   }
-  if (ctx.kinematic != nullptr && n == 2 && !snap_jaw_contacts(*ctx.kinematic, ctx.surface, &g)) {
+  if (ctx.kinematic != nullptr && n == 2 && !(*ctx.closing)[index] &&
+      !snap_jaw_contacts(*ctx.kinematic, ctx.surface, &g)) {
     ev.rejection = Rejection::kUnreachable;
     ev.t_reach = seconds_since(t);
     return ev;
   }
   g.pose = hand_pose(g.fingers.data(), n, ctx.p_Ocom, ctx.load);
-  if (ctx.kinematic != nullptr) {
+  if (ctx.kinematic != nullptr && (*ctx.closing)[index]) {
+    ev.rejection = reach_from(*ctx.kinematic, *(*ctx.closing)[index], &g);
+  } else if (ctx.kinematic != nullptr) {
     const GraspFrames guess = grasp_frames(g.pose, g.fingers.data(), n, ctx.reach.hand(), ctx.load);
     ev.rejection = reach_contacts(*ctx.kinematic, guess.tcp, &g);
   } else {
@@ -351,6 +357,42 @@ void rank(const EvaluationContext& ctx, std::vector<Evaluation>& evals,
 
 }  // namespace
 
+namespace {
+
+// The sampler's candidates, then (for a URDF hand that can close) the closing ones,
+// their share of --candidates the same as each other strategy's that applies.
+std::vector<CandidateSet> sample_candidates(const Surface& surface, const Wrench& load,
+                                            const Vector3d& p_Ocom, const PlanOptions& options,
+                                            const KinematicHand* hand,
+                                            std::vector<std::optional<ClosingCandidate>>* closing,
+                                            SamplerStats* stats) {
+  SamplerOptions sampler = options.sampler;
+  const auto& s = sampler.strategies;
+  const bool closes = hand != nullptr && sampler.fingers == static_cast<int>(hand->fingers.size()) &&
+                      can_close(*hand) && std::find(s.begin(), s.end(), Strategy::kClosing) != s.end();
+  int closing_quota = 0;
+  if (closes) {
+    const int others = static_cast<int>(std::count_if(s.begin(), s.end(), [&](Strategy x) {
+      return x != Strategy::kClosing && (x != Strategy::kAntipodal || sampler.fingers == 2);
+    }));
+    closing_quota = sampler.candidates / (others + 1);
+    sampler.candidates -= closing_quota;
+  }
+  std::vector<CandidateSet> out = make_candidates(surface, load, p_Ocom, sampler, stats);
+  closing->assign(out.size(), std::nullopt);
+  if (!closes) return out;
+  const int k = static_cast<int>(Strategy::kClosing);
+  for (ClosingCandidate& c : closing_candidates(*hand, surface, closing_quota, options.sampler.seed,
+                                                options.threads, &stats->attempts[k])) {
+    out.push_back(c.set);
+    closing->push_back(std::move(c));
+    ++stats->made[k];
+  }
+  return out;
+}
+
+}  // namespace
+
 PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const Wrench& load,
                        const Vector3d& p_Ocom, const PlanOptions& options,
                        const HandCollision* collision) {
@@ -360,8 +402,9 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
   PlanResult result;
   PlanStats& stats = result.stats;
   const auto t0 = Clock::now();
+  std::vector<std::optional<ClosingCandidate>> closing;
   const std::vector<CandidateSet> candidates =
-      make_candidates(surface, load, p_Ocom, options.sampler, &stats.sampler);
+      sample_candidates(surface, load, p_Ocom, options, kinematic, &closing, &stats.sampler);
   stats.seconds_sampling = seconds_since(t0);
   stats.candidates = static_cast<int>(candidates.size());
 
@@ -383,7 +426,8 @@ PlanResult plan_grasps(const Surface& surface, const Reachability& reach, const 
       load.force_O.norm() + load.moment_about(p_Ocom).norm() / std::max(half_diagonal, 1e-12),
       std::max(0.5 * box.diagonal().norm(), 1e-12),
       kinematic,
-      collision};
+      collision,
+      &closing};
 
   std::vector<Evaluation> evals(candidates.size());
   stats.threads = std::max(1, parallel_for(candidates.size(), options.threads, [&](size_t c) {

@@ -220,6 +220,8 @@ const char* to_string(Strategy s) {
       return "random";
     case Strategy::kAntipodal:
       return "antipodal";
+    case Strategy::kClosing:
+      return "closing";
     case Strategy::kSymmetric:
       return "symmetric";
   }
@@ -232,7 +234,7 @@ std::vector<CandidateSet> make_candidates(const Surface& surface, const Wrench& 
   const int n = options.fingers;
   std::vector<Strategy> active;
   for (Strategy s : options.strategies)
-    if (s != Strategy::kAntipodal || n == 2) active.push_back(s);
+    if ((s != Strategy::kAntipodal || n == 2) && s != Strategy::kClosing) active.push_back(s);
   std::vector<CandidateSet> out;
   if (active.empty() || options.candidates <= 0) return out;
   out.reserve(options.candidates);

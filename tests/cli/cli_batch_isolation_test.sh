@@ -109,7 +109,8 @@ kill -TERM $pid
 wait $pid
 rc=$?
 [ $rc = 143 ] && ok || bad "SIGTERM: exit $rc, wanted 143"
-sleep 0.2
+# The killed workers go within moments; a loaded machine may take longer to reap them.
+for _ in $(seq 1 50); do [ -z "$(workers_of cut.jsonl)" ] && break; sleep 0.1; done
 [ -z "$(workers_of cut.jsonl)" ] && ok || bad "SIGTERM left processes: $(workers_of cut.jsonl)"
 "$py" -c "
 import json

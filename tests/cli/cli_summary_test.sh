@@ -56,7 +56,7 @@ grep -q "best grasp, #1" "$tmp/s.txt" && "$py" -c "import json,sys; json.load(op
 printf 'mtllib nothere.mtl\nv 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\nusemtl red\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$tmp/tet.obj"
 "$grasp" plan "$tmp/tet.obj" --format summary >/dev/null 2>"$tmp/err"
 grep -q "material" "$tmp/err" && bad "material warnings by default: $(cat "$tmp/err")" || ok
-"$grasp" plan "$tmp/tet.obj" --format summary --verbose >"$tmp/out" 2>"$tmp/err"
+"$grasp" plan "$tmp/tet.obj" --hand fingertips --format summary --verbose >"$tmp/out" 2>"$tmp/err"
 grep -q "Unable to locate material file nothere.mtl" "$tmp/err" && ok || bad "--verbose lacks the material warning"
 grep -q "candidates 1000: rejected out_of_span" "$tmp/out" && grep -q "took .* s: load" "$tmp/out" &&
   ok || bad "--verbose lacks the stages and statistics: $(cat "$tmp/out")"

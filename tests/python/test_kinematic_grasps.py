@@ -36,7 +36,6 @@ TOLERANCE = 0.0005  # [m]
 EXPECTED_MISSES = {
     ("parallel-jaw", "master_chef_can"): ("unreachable", "102 mm across, the jaw opens 80 mm"),
     ("parallel-jaw", "cracker_box"): ("max_finger_force", "2.2 kg needs about 106 N per pad"),
-    ("three-finger", "cracker_box"): ("max_finger_force", "2.2 kg needs about 19.4 N per tip, the limit is 19.2 N"),
     # Few contact sets sampled for the fingertip model suit the Allegro-like thumb
     # against three fingers: 1 to 3 pass the link checks per object, and those cannot
     # carry the load (or need more than its 2.6 N fingertips).

@@ -357,14 +357,14 @@ TEST(Sampler, QuotasSplitEvenlyAndStatsAccumulate) {
   SamplerStats s;
   const auto first = sample(w, o, &s);
   ASSERT_EQ(first.size(), 100u);
-  EXPECT_EQ(s.made, (std::array<int, 3>{34, 33, 33}));
+  EXPECT_EQ(s.made, (std::array<int, kStrategyCount>{34, 33, 33, 0}));  // closing: the planner's
   expect_stats_add_up(s, first);
   const auto second = sample(w, o, &s);  // added to, not reset
-  EXPECT_EQ(s.made, (std::array<int, 3>{68, 66, 66}));
+  EXPECT_EQ(s.made, (std::array<int, kStrategyCount>{68, 66, 66, 0}));
   o.candidates = 0;
   SamplerStats none;
   EXPECT_TRUE(sample(w, o, &none).empty());
-  EXPECT_EQ(none.attempts, (std::array<int, 3>{0, 0, 0}));
+  EXPECT_EQ(none.attempts, (std::array<int, kStrategyCount>{0, 0, 0, 0}));
 }
 
 }  // namespace

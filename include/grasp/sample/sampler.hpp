@@ -25,7 +25,12 @@ enum class Strategy {
                ///< cross-section perpendicular to it near the centre of mass (one of
                ///< 16 levels over the middle 60 % of the object's extent along the axis
                ///< whose slice encloses the axis)
+  /// A URDF hand of 3 or more fingers closes its fingers onto the surface from a
+  /// sampled palm pose (made by the planner, plan/kinematic_reach; make_candidates
+  /// skips it).
+  kClosing,
 };
+inline constexpr int kStrategyCount = 4;
 const char* to_string(Strategy s);
 
 /// One candidate: n contacts with their outward face normals.
@@ -40,13 +45,14 @@ struct SamplerOptions {
   int candidates{1000};  ///< total, split evenly over the strategies that apply
   std::uint64_t seed{0};
   double mu{0.5};  ///< for the antipodal cone test
-  std::vector<Strategy> strategies{Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric};
+  std::vector<Strategy> strategies{Strategy::kRandom, Strategy::kAntipodal, Strategy::kSymmetric,
+                                   Strategy::kClosing};
 };
 
 /// What sampling made and why some attempts gave nothing.
 struct SamplerStats {
-  std::array<int, 3> made{};      ///< per Strategy
-  std::array<int, 3> attempts{};  ///< per Strategy
+  std::array<int, kStrategyCount> made{};      ///< per Strategy
+  std::array<int, kStrategyCount> attempts{};  ///< per Strategy
   int antipodal_outside_cone{0};
   int ray_missed{0};
   int slice_missed{0};  ///< levels whose cross-section does not enclose the axis
