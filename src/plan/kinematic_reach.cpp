@@ -305,19 +305,30 @@ std::vector<std::vector<int>> closing_dofs(const KinematicHand& hand) {
   return out;
 }
 
-// How far finger f's tip surface is from the object at posture q (can be < 0).
-double tip_gap(const KinematicHand& hand, const Surface& surface, const Isometry3d& X_OR,
-               const VectorXd& q, int f, Vector3d* centre_O) {
-  std::vector<Isometry3d> X_RL;
-  forward_kinematics(hand, q, &X_RL);
+// Finger f's tip reference point in the root frame at posture q: its chain alone,
+// allocation-free (the closing's inner loop).
+Vector3d tip_at(const KinematicHand& hand, int f, const VectorXd& q) {
   const KinematicFinger& finger = hand.fingers[f];
-  *centre_O = X_OR * (X_RL[finger.tip_link] * finger.tip.center_L);
-  const double r = finger.tip.kind == FingertipGeometry::Kind::kSphere ? finger.tip.radius : 0.0;
-  return std::sqrt(surface.squared_distance(*centre_O)) - r;
+  Vector3d p = finger.tip.center_L;
+  for (int link = finger.tip_link; hand.links[link].parent_joint >= 0;) {
+    const HandJoint& j = hand.joints[hand.links[link].parent_joint];
+    if (j.dof >= 0) {
+      const double v = j.multiplier * q[j.dof] + j.offset;
+      p = j.type == JointType::kRevolute ? Vector3d(Eigen::AngleAxisd(v, j.axis_J) * p)
+                                         : Vector3d(p + v * j.axis_J);
+    }
+    p = j.X_PJ * p;
+    link = j.parent_link;
+  }
+  return p;
 }
 
-// Closes finger f (its dofs `mine`) from q until its tip is `clearance` off the
-// surface; false when it closes fully without touching.
+// Closes finger f (its dofs `mine`) from q until its tip is within 0.1 mm of
+// `clearance` off the surface, by conservative advancement along the tip's path:
+// from a point whose gap to the surface is d, the tip travels d - clearance along
+// the path (its length interpolated between 16 samples) without touching, and the
+// next distance query is there. False when it closes fully without touching, or
+// starts touching.
 bool close_finger(const KinematicHand& hand, const Surface& surface, const Isometry3d& X_OR,
                   const std::vector<int>& mine, int f, VectorXd* q) {
   const auto at = [&](double t) {
@@ -325,33 +336,52 @@ bool close_finger(const KinematicHand& hand, const Surface& surface, const Isome
     for (int d : mine) v[d] = hand.q_open[d] + t * (hand.q_closed[d] - hand.q_open[d]);
     return v;
   };
-  Vector3d c;
-  if (tip_gap(hand, surface, X_OR, at(0.0), f, &c) <= hand.clearance) return false;  // starts inside
-  constexpr int kSteps = 24;
-  double before = 0.0;
-  for (int k = 1; k <= kSteps; ++k) {
-    const double t = static_cast<double>(k) / kSteps;
-    if (tip_gap(hand, surface, X_OR, at(t), f, &c) > hand.clearance) {
-      before = t;
-      continue;
+  const FingertipGeometry& tip = hand.fingers[f].tip;
+  const double r = tip.kind == FingertipGeometry::Kind::kSphere ? tip.radius : 0.0;
+  const auto gap = [&](double t) {
+    return std::sqrt(surface.squared_distance(X_OR * tip_at(hand, f, at(t)))) - r;
+  };
+  constexpr int kSamples = 16;
+  std::array<double, kSamples + 1> arc{};  // the path's length up to each sample [m]
+  Vector3d before = tip_at(hand, f, at(0.0));
+  for (int k = 1; k <= kSamples; ++k) {
+    const Vector3d p = tip_at(hand, f, at(static_cast<double>(k) / kSamples));
+    arc[k] = arc[k - 1] + (p - before).norm();
+    before = p;
+  }
+  // t at which the path has length s (linear between samples).
+  const auto t_at = [&](double length) {
+    int k = 0;
+    while (k < kSamples && arc[k + 1] < length) ++k;
+    if (k == kSamples) return 1.0;
+    const double span = arc[k + 1] - arc[k];
+    return (k + (span > 0 ? (length - arc[k]) / span : 0.0)) / kSamples;
+  };
+  const auto length_at = [&](double t) {
+    const int k = std::min(kSamples - 1, static_cast<int>(t * kSamples));
+    return arc[k] + (t * kSamples - k) * (arc[k + 1] - arc[k]);
+  };
+  double t = 0.0, d = gap(0.0);
+  if (d <= hand.clearance) return false;
+  for (int i = 0; i < 40; ++i) {
+    if (d - hand.clearance < 1e-4) {
+      *q = at(t);
+      return true;
     }
-    double lo = before, hi = t;  // gap(lo) > clearance >= gap(hi)
-    for (int i = 0; i < 12; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (tip_gap(hand, surface, X_OR, at(mid), f, &c) > hand.clearance ? lo : hi) = mid;
-    }
-    *q = at(lo);
-    return true;
+    if (t >= 1.0) return false;
+    // 0.95 of the free travel, so that the chords' shortfall from the arc and the
+    // facets never carry the tip past the clearance.
+    t = t_at(length_at(t) + 0.95 * (d - hand.clearance));
+    d = gap(t);
+    if (d <= hand.clearance) return false;  // cannot happen on the path's chords; be safe
   }
   return false;
 }
 
 std::optional<ClosingCandidate> closing_attempt(const KinematicHand& hand, const Surface& surface,
                                                 const std::vector<std::vector<int>>& closing,
-                                                std::mt19937_64& rng) {
-  std::vector<SurfacePoint> start = surface.sample(1, rng);
-  if (start.empty()) return std::nullopt;
-  const Vector3d n = start[0].normal_O.normalized();
+                                                const SurfacePoint& start, std::mt19937_64& rng) {
+  const Vector3d n = start.normal_O.normalized();
   // The approach: the inward normal tilted up to 20 degrees about a random axis.
   const Eigen::Matrix3d frame = frame_with_z(-n);
   const double tilt = (20.0 * kPi / 180.0) * std::sqrt(uniform01(rng));
@@ -359,12 +389,12 @@ std::optional<ClosingCandidate> closing_attempt(const KinematicHand& hand, const
   const Vector3d a = (std::cos(tilt) * frame.col(2) + std::sin(tilt) * (std::cos(azimuth) * frame.col(0) +
                                                                        std::sin(azimuth) * frame.col(1)))
                          .normalized();
-  const std::optional<SurfacePoint> far = surface.cast_ray(start[0].p_OS, a, 1e-4);
+  const std::optional<SurfacePoint> far = surface.cast_ray(start.p_OS, a, 1e-4);
   if (!far) return std::nullopt;
-  const double thickness = (far->p_OS - start[0].p_OS).norm();
+  const double thickness = (far->p_OS - start.p_OS).norm();
   Isometry3d X_OT = Isometry3d::Identity();
   X_OT.linear() = frame_with_z(a) * Eigen::AngleAxisd(2 * kPi * uniform01(rng), Vector3d::UnitZ());
-  X_OT.translation() = start[0].p_OS + (0.2 + 0.4 * uniform01(rng)) * thickness * a;
+  X_OT.translation() = start.p_OS + (0.2 + 0.4 * uniform01(rng)) * thickness * a;
   ClosingCandidate c;
   c.X_OR = X_OT * hand.X_RT.inverse();
   c.q = hand.q_open;
@@ -376,11 +406,7 @@ std::optional<ClosingCandidate> closing_attempt(const KinematicHand& hand, const
     if (!close_finger(hand, surface, c.X_OR, closing[f], f, &c.q)) return std::nullopt;
   c.set.strategy = Strategy::kClosing;
   c.set.n = n_fingers;
-  for (int f = 0; f < n_fingers; ++f) {
-    Vector3d centre;
-    tip_gap(hand, surface, c.X_OR, c.q, f, &centre);
-    c.set.points[f] = surface.closest_point(centre);
-  }
+  for (int f = 0; f < n_fingers; ++f) c.set.points[f] = surface.closest_point(c.X_OR * tip_at(hand, f, c.q));
   return c;
 }
 
@@ -396,15 +422,27 @@ std::vector<ClosingCandidate> closing_candidates(const KinematicHand& hand, cons
   std::vector<ClosingCandidate> out;
   const std::vector<std::vector<int>> closing = closing_dofs(hand);
   if (count <= 0 || closing.empty()) return out;
-  const int tries = 2 * count;
-  std::vector<std::optional<ClosingCandidate>> made(tries);
-  parallel_for(tries, threads, [&](size_t i) {
-    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xC2B2AE3D27D4EB4Full * (i + 1) + 77);
-    made[i] = closing_attempt(hand, surface, closing, rng);
-  });
-  for (int i = 0; i < tries && static_cast<int>(out.size()) < count; ++i) {
-    ++*attempts;
-    if (made[i]) out.push_back(std::move(*made[i]));
+  // Every attempt's surface point from one stream (one pass over the areas), the
+  // rest of attempt i from its own stream; batches of attempts, each sized for what
+  // is still missing, until `count` are made or 2 * count tried, taken in order, so
+  // the result does not depend on the threads.
+  std::mt19937_64 points_rng(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull);
+  const std::vector<SurfacePoint> starts = surface.sample(2 * count, points_rng);
+  if (starts.empty()) return out;
+  for (int tried = 0; static_cast<int>(out.size()) < count && tried < 2 * count;) {
+    const int missing = count - static_cast<int>(out.size());
+    const int batch = std::min(2 * count - tried, missing + missing / 4 + 1);
+    std::vector<std::optional<ClosingCandidate>> made(batch);
+    parallel_for(batch, threads, [&](size_t b) {
+      const std::uint64_t i = static_cast<std::uint64_t>(tried) + b;
+      std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xC2B2AE3D27D4EB4Full * (i + 1) + 77);
+      made[b] = closing_attempt(hand, surface, closing, starts[i], rng);
+    });
+    for (int b = 0; b < batch && static_cast<int>(out.size()) < count; ++b) {
+      ++*attempts;
+      if (made[b]) out.push_back(std::move(*made[b]));
+    }
+    tried += batch;
   }
   return out;
 }

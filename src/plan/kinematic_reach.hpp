@@ -30,12 +30,12 @@ struct ClosingCandidate {
 /// postures; the others, a spread say, are drawn at random per candidate).
 bool can_close(const KinematicHand& hand);
 
-/// Up to `count` closing candidates, from 2 * count attempts: a surface point and
+/// Up to `count` closing candidates, from at most 2 * count attempts: a surface point and
 /// its normal; the approach along the inward normal tilted by up to 20 degrees; the
 /// TCP 20-60 % of the object's thickness along the approach beyond the point; a
 /// random roll and random values of the joints that do not close; then each finger
 /// closes from the open towards the closed posture until its tip is `clearance`
-/// off the surface (24 steps, then bisection on the surface distance). An attempt
+/// off the surface (conservative advancement along the tip's path, then bisection). An attempt
 /// where a finger closes on nothing gives no candidate. Attempt i draws from its
 /// own stream of `seed`, so the result is the same at any thread count.
 std::vector<ClosingCandidate> closing_candidates(const KinematicHand& hand, const Surface& surface,
