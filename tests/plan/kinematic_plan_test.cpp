@@ -64,13 +64,13 @@ TEST(KinematicPlan, GraspsTouchTheirContactsWithinLimitsAndFreeOfTheObject) {
   for (const char* name : {"parallel-jaw", "three-finger", "four-finger"}) {
     const HandModel hand = shipped(name);
     const int n = hand.min_fingers;
-    const TriangleMesh mesh = testing::centered_box(Vector3d(0.05, 0.04, 0.06));
+    const TriangleMesh mesh = testing::centered_box(Vector3d(0.06, 0.04, 0.1));  // meshes/box.obj
     const Surface surface(mesh);
     const Reachability reach(surface, hand);
     const HandCollision collision(mesh, *hand.kinematic);
     PlanOptions o;
     o.sampler.fingers = n;
-    o.sampler.candidates = 600;
+    o.sampler.candidates = 1000;
     o.top = 5;
     o.threads = 1;
     const PlanResult r = plan_grasps(surface, reach, weight(0.05), Vector3d::Zero(), o, &collision);
