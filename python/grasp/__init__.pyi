@@ -107,6 +107,16 @@ class Grasp:
     def retreat_direction(self) -> npt.NDArray[np.float64]: ...  # (3,)
     @property
     def opening(self) -> float: ...
+    @property
+    def palm(self) -> Optional[npt.NDArray[np.float64]]: ...  # URDF hands: 4x4 root link in O
+    @property
+    def joint_names(self) -> List[str]: ...  # URDF hands: every moving joint
+    @property
+    def joints(self) -> npt.NDArray[np.float64]: ...  # (J,) at the grasp
+    @property
+    def pregrasp_joints(self) -> npt.NDArray[np.float64]: ...  # (J,) at the pre-grasp
+    @property
+    def joint_efforts(self) -> npt.NDArray[np.float64]: ...  # (J,) [N m or N]
     def to_dict(self) -> Dict[str, Any]: ...
 
 class Plan:

@@ -138,6 +138,28 @@ struct Contacts {
   Grasp grasp;
 };
 
+// A URDF hand's moving joints (mimic ones too) with their values at q, as the
+// plan's JSON lists them; empty for the fingertip model.
+std::vector<std::string> joint_names(const Grasp& g) {
+  std::vector<std::string> names;
+  if (const KinematicHand* k = g.data->plan.hand.kinematic.get())
+    for (const HandJoint& j : k->joints)
+      if (j.dof >= 0) names.push_back(j.name);
+  return names;
+}
+py::array_t<double> joint_array(const Grasp& g, const Eigen::VectorXd& q, bool efforts) {
+  std::vector<double> out;
+  const KinematicHand* k = g.data->plan.hand.kinematic.get();
+  if (k != nullptr && g.g().kinematic.valid) {
+    const Eigen::VectorXd v = efforts ? g.g().kinematic.effort : joint_values(*k, q);
+    for (size_t i = 0; i < k->joints.size(); ++i)
+      if (k->joints[i].dof >= 0) out.push_back(i < static_cast<size_t>(v.size()) ? v[static_cast<int>(i)] : kNaN);
+  }
+  py::array_t<double> a(static_cast<py::ssize_t>(out.size()));
+  std::copy(out.begin(), out.end(), a.mutable_data());
+  return a;
+}
+
 // Per-contact values as the JSON writes them: the applied (refined) forces' when
 // the refinement found them, else the paper's.
 double normal_force(const PlannedGrasp& g, int i) {
@@ -406,6 +428,26 @@ void bind_grasp(py::module_& m) {
       .def_property_readonly(
           "opening", [](const Grasp& g) { return g.g().frames.opening; },
           "Two fingers: the jaw opening at the grasp [m]; else NaN.")
+      .def_property_readonly(
+          "palm",
+          [pose](const Grasp& g) -> py::object {
+            const KinematicGrasp& kg = g.g().kinematic;
+            if (!kg.valid) return py::none();
+            return pose(make_pose(kg.X_OR.translation(), kg.X_OR.linear()));
+          },
+          "URDF hands: 4x4 pose of the URDF's root link in O; None for the fingertip model.")
+      .def_property_readonly("joint_names", &joint_names,
+                             "URDF hands: every moving joint (mimic ones too); [] otherwise.")
+      .def_property_readonly(
+          "joints", [](const Grasp& g) { return joint_array(g, g.g().kinematic.q, false); },
+          "URDF hands: joint_names' values at the grasp (radians or metres).")
+      .def_property_readonly(
+          "pregrasp_joints",
+          [](const Grasp& g) { return joint_array(g, g.g().kinematic.q_pregrasp, false); },
+          "URDF hands: joint_names' values at the pre-grasp.")
+      .def_property_readonly(
+          "joint_efforts", [](const Grasp& g) { return joint_array(g, {}, true); },
+          "URDF hands: each joint's effort for the forces to apply (tau = J^T f) [N m or N].")
       .def(
           "to_dict",
           [](const Grasp& g) -> py::object {

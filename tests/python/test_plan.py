@@ -133,3 +133,23 @@ def test_nan_is_never_a_number_we_take(root):
     for key in ("mu", "mass", "density", "safety", "scale"):
         with pytest.raises(ValueError, match=key):
             grasp.plan(str(root / "meshes" / "mug.obj"), **{key: math.nan})
+
+
+@pytest.mark.parametrize("fingers", [2, 3, 4])
+def test_urdf_hands_give_the_palm_and_the_joints_as_arrays(root, fingers):
+    plan = grasp.plan(str(root / "meshes" / "box.obj"), fingers=fingers, mass=0.05, top=3)
+    doc = plan.to_dict()
+    assert doc["hand"]["model"] == "urdf" and plan.grasps
+    for g, j in zip(plan.grasps, doc["grasps"]):
+        assert g.joint_names == j["joints"]["names"]
+        np.testing.assert_array_equal(g.joints, j["joints"]["grasp"])
+        np.testing.assert_array_equal(g.pregrasp_joints, j["joints"]["pregrasp"])
+        np.testing.assert_allclose(g.joint_efforts, j["joints"]["effort"], rtol=1e-15, atol=1e-300)
+        np.testing.assert_allclose(g.palm, j["palm"]["transform"], rtol=0, atol=1e-15)
+        assert g.joints.shape == (len(g.joint_names),)
+
+
+def test_the_fingertip_model_has_no_joints(root):
+    plan = grasp.plan(str(root / "meshes" / "box.obj"), hand="fingertips", top=1)
+    g = plan.grasps[0]
+    assert g.palm is None and g.joint_names == [] and g.joints.shape == (0,)
