@@ -138,7 +138,7 @@ if(GRASP_BUILD_TESTS)
   endforeach()
   add_executable(grasp_tests ${GRASP_TEST_SOURCES})
   target_include_directories(grasp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  # FCL is a test-only dependency: tests/reach/fcl_agreement_test.cpp checks that the
+  # FCL (also in the library, for URDF hands): tests/reach/fcl_agreement_test.cpp checks that the
   # hand's collision tests decide like FCL's.
   target_link_libraries(grasp_tests PRIVATE grasp_test_support nlohmann_json::nlohmann_json
                         GTest::gtest GTest::gtest_main PkgConfig::MINIZIP fcl)

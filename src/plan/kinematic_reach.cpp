@@ -173,24 +173,6 @@ VectorXd pregrasp_posture(const KinematicHand& hand, const VectorXd& q) {
   return q_pre;
 }
 
-Rejection rejection_of(HandHit hit) {
-  switch (hit) {
-    case HandHit::kNone:
-      return Rejection::kNone;
-    case HandHit::kGrasp:
-      return Rejection::kLinkHitsObject;
-    case HandHit::kPregrasp:
-      return Rejection::kPregraspHitsObject;
-    case HandHit::kApproach:
-      return Rejection::kApproachHitsObject;
-    case HandHit::kClosing:
-      return Rejection::kClosingHitsObject;
-    case HandHit::kFingers:
-      return Rejection::kFingersCollide;
-  }
-  return Rejection::kLinkHitsObject;
-}
-
 }  // namespace
 
 Rejection check_links(const KinematicHand& hand, const HandCollision& collision, PlannedGrasp* g) {
@@ -217,8 +199,8 @@ Rejection check_links(const KinematicHand& hand, const HandCollision& collision,
       X_OR.translation() = c + R * (kg.X_OR.translation() - c);
     }
     const Vector3d approach_O = (X_OR * hand.X_RT).linear().col(2);
-    const Rejection r = rejection_of(
-        collision.check_grasp({X_OR, kg.q}, kg.q_pregrasp, approach_O, hand.pregrasp_distance, step));
+    const Rejection r =
+        collision.check_grasp({X_OR, kg.q}, kg.q_pregrasp, approach_O, hand.pregrasp_distance, step);
     if (r == Rejection::kNone) {
       kg.X_OR = X_OR;
       return r;

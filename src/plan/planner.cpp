@@ -151,8 +151,7 @@ Evaluation evaluate(const CandidateSet& set, int index, const EvaluationContext&
     g.fingers[i].normal_O = set.points[i].normal_O;
     g.fingers[i].approach_O = set.points[i].normal_O;
   }
-  if (ctx.kinematic != nullptr && n == 2 && !(*ctx.closing)[index] &&
-      !snap_jaw_contacts(*ctx.kinematic, ctx.surface, &g)) {
+  if (ctx.kinematic != nullptr && n == 2 && !snap_jaw_contacts(*ctx.kinematic, ctx.surface, &g)) {
     ev.rejection = Rejection::kUnreachable;
     ev.t_reach = seconds_since(t);
     return ev;

@@ -17,24 +17,6 @@
 
 namespace grasp {
 
-const char* to_string(HandHit hit) {
-  switch (hit) {
-    case HandHit::kNone:
-      return "none";
-    case HandHit::kGrasp:
-      return "link_hits_object";
-    case HandHit::kPregrasp:
-      return "pregrasp_hits_object";
-    case HandHit::kApproach:
-      return "approach_hits_object";
-    case HandHit::kClosing:
-      return "closing_hits_object";
-    case HandHit::kFingers:
-      return "fingers_collide";
-  }
-  return "unknown";
-}
-
 namespace {
 
 using Eigen::Isometry3d;
@@ -171,31 +153,31 @@ double tip_travel(const KinematicHand& hand, const VectorXd& a, const VectorXd& 
 
 }  // namespace
 
-HandHit HandCollision::check_grasp(const HandPostureO& grasp, const VectorXd& q_pregrasp,
+Rejection HandCollision::check_grasp(const HandPostureO& grasp, const VectorXd& q_pregrasp,
                                    const Eigen::Vector3d& approach_O, double distance, double step,
                                    int* link) const {
   int hit = -1;
-  const auto done = [&](HandHit h) {
+  const auto done = [&](Rejection h) {
     if (link) *link = hit;
     return h;
   };
-  if (fingers_collide(grasp)) return done(HandHit::kFingers);
-  if ((hit = impl_->first_hit(grasp)) >= 0) return done(HandHit::kGrasp);
+  if (fingers_collide(grasp)) return done(Rejection::kFingersCollide);
+  if ((hit = impl_->first_hit(grasp)) >= 0) return done(Rejection::kLinkHitsObject);
   HandPostureO p{grasp.X_OR, q_pregrasp};
   p.X_OR.translation() -= distance * approach_O;
-  if ((hit = impl_->first_hit(p)) >= 0) return done(HandHit::kPregrasp);
+  if ((hit = impl_->first_hit(p)) >= 0) return done(Rejection::kPregraspHitsObject);
   const int moves = std::max(1, static_cast<int>(std::ceil(distance / step)));
   for (int k = 1; k <= moves; ++k) {
     p.X_OR.translation() = grasp.X_OR.translation() - distance * (1.0 - double(k) / moves) * approach_O;
-    if ((hit = impl_->first_hit(p)) >= 0) return done(HandHit::kApproach);
+    if ((hit = impl_->first_hit(p)) >= 0) return done(Rejection::kApproachHitsObject);
   }
   const int closes =
       std::max(1, static_cast<int>(std::ceil(tip_travel(*impl_->hand, q_pregrasp, grasp.q) / step)));
   for (int k = 1; k < closes; ++k) {
     p.q = q_pregrasp + (grasp.q - q_pregrasp) * (double(k) / closes);
-    if ((hit = impl_->first_hit(p)) >= 0) return done(HandHit::kClosing);
+    if ((hit = impl_->first_hit(p)) >= 0) return done(Rejection::kClosingHitsObject);
   }
-  return done(HandHit::kNone);
+  return done(Rejection::kNone);
 }
 
 }  // namespace grasp

@@ -28,6 +28,14 @@ Isometry3d joint_motion(const HandJoint& j, double q) {
   return X;
 }
 
+// Joint j's column of the Jacobian of point p_R, per unit of the joint's own value.
+Vector3d joint_column(const std::vector<Isometry3d>& X_RL, const HandJoint& j, const Vector3d& p_R) {
+  const Isometry3d X_RJ = X_RL[j.parent_link] * j.X_PJ;
+  const Vector3d axis_R = X_RJ.linear() * j.axis_J;
+  return j.type == JointType::kRevolute ? Vector3d(axis_R.cross(p_R - X_RJ.translation())) : axis_R;
+}
+
+
 Eigen::Matrix3d skew(const Vector3d& v) {
   Eigen::Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
@@ -106,30 +114,12 @@ FingertipState fingertip_state(const KinematicHand& hand, const std::vector<Isom
   for (int link = f.tip_link; hand.links[link].parent_joint >= 0;) {
     const HandJoint& j = hand.joints[hand.links[link].parent_joint];
     if (j.dof >= 0) {
-      const Isometry3d X_RJ = X_RL[j.parent_link] * j.X_PJ;
-      const Vector3d axis_R = X_RJ.linear() * j.axis_J;
-      const Vector3d column = j.type == JointType::kRevolute
-                                  ? Vector3d(axis_R.cross(s.p_R - X_RJ.translation()))
-                                  : axis_R;
-      s.J.col(j.dof) += j.multiplier * column;
+      s.J.col(j.dof) += j.multiplier * joint_column(X_RL, j, s.p_R);
     }
     link = j.parent_link;
   }
   return s;
 }
-
-namespace {
-
-// Joint j's column of the Jacobian of point p_R, per unit of the joint's own value.
-Vector3d joint_column(const KinematicHand& hand, const std::vector<Isometry3d>& X_RL,
-                      const HandJoint& j, const Vector3d& p_R) {
-  const Isometry3d X_RJ = X_RL[j.parent_link] * j.X_PJ;
-  const Vector3d axis_R = X_RJ.linear() * j.axis_J;
-  (void)hand;
-  return j.type == JointType::kRevolute ? Vector3d(axis_R.cross(p_R - X_RJ.translation())) : axis_R;
-}
-
-}  // namespace
 
 double finger_force_limit(const KinematicHand& hand, const std::vector<Isometry3d>& X_RL, int finger,
                           const Vector3d& d_R) {
@@ -138,7 +128,7 @@ double finger_force_limit(const KinematicHand& hand, const std::vector<Isometry3
   double limit = std::numeric_limits<double>::infinity();
   for (int ji : f.joints) {
     const HandJoint& j = hand.joints[ji];
-    const double lever = std::abs(joint_column(hand, X_RL, j, p_R).dot(d_R));
+    const double lever = std::abs(joint_column(X_RL, j, p_R).dot(d_R));
     if (lever > 1e-12) limit = std::min(limit, j.effort / lever);
   }
   return limit;
@@ -148,7 +138,7 @@ void add_finger_efforts(const KinematicHand& hand, const std::vector<Isometry3d>
                         const Vector3d& F_R, VectorXd* tau) {
   const KinematicFinger& f = hand.fingers[finger];
   const Vector3d p_R = X_RL[f.tip_link] * f.tip.center_L;
-  for (int ji : f.joints) (*tau)[ji] += joint_column(hand, X_RL, hand.joints[ji], p_R).dot(F_R);
+  for (int ji : f.joints) (*tau)[ji] += joint_column(X_RL, hand.joints[ji], p_R).dot(F_R);
 }
 
 Vector3d fingertip_target(const KinematicHand& hand, int finger, const Vector3d& p_O,

@@ -1,7 +1,7 @@
 // The hand's collision tests (exact segment/cylinder-to-triangle tests on the
 // Surface's face tree) decide like FCL 0.7's capsule and cylinder against an OBBRSS
 // mesh model, which grasp used before it had one spatial index per mesh. FCL is a
-// test-only dependency now: this file is its one user.
+// reference here; the library uses it only for URDF hands' links (src/reach/hand_collision.cpp).
 //
 // FCL's GJK/MPR decides touching to about 1e-6 m, so a disagreement is allowed only
 // for a shape that is borderline: one our own test decides differently when its

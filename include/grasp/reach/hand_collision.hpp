@@ -13,20 +13,10 @@
 #include <Eigen/Geometry>
 
 #include "grasp/mesh/mesh.hpp"
+#include "grasp/reach/hand.hpp"
 #include "grasp/reach/kinematic_hand.hpp"
 
 namespace grasp {
-
-/// Where a kinematic grasp was found to collide.
-enum class HandHit {
-  kNone,
-  kGrasp,     ///< a link cuts into the object at the grasp posture
-  kPregrasp,  ///< at the pre-grasp posture (opened, backed off along the approach)
-  kApproach,  ///< on the straight approach from the pre-grasp to the grasp pose
-  kClosing,   ///< while the fingers close from the pre-grasp to the grasp posture
-  kFingers,   ///< links of two fingers meet at the grasp posture
-};
-const char* to_string(HandHit hit);
 
 /// A hand posture in the object frame.
 struct HandPostureO {
@@ -50,8 +40,10 @@ class HandCollision {
   /// approach (the pre-grasp posture moved along `approach_O` by `distance` to the
   /// grasp pose), then the closing (pre-grasp to grasp posture at the grasp pose,
   /// interpolated in the joints). Paths in steps of at most `step` [m] for every
-  /// fingertip. `link` receives the link that hit (or -1).
-  HandHit check_grasp(const HandPostureO& grasp, const Eigen::VectorXd& q_pregrasp,
+  /// fingertip. Returns the first failure: kFingersCollide, kLinkHitsObject,
+  /// kPregraspHitsObject, kApproachHitsObject, kClosingHitsObject, else kNone;
+  /// `link` receives the link that hit (or -1).
+  Rejection check_grasp(const HandPostureO& grasp, const Eigen::VectorXd& q_pregrasp,
                       const Eigen::Vector3d& approach_O, double distance, double step,
                       int* link = nullptr) const;
   /// The least distance from any link to the object [m] (0 when one touches).
